@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(bench_srcs)
+  add_executable(regrip_bench_kernels ${bench_srcs})
+  target_link_libraries(regrip_bench_kernels PRIVATE regrip::scene benchmark::benchmark benchmark::benchmark_main)
+endif()

@@ -1,0 +1,116 @@
+#pragma once
+// Object-level planning on the roadmap: lazy PRM with vertex costs (paper
+// section III-C, after Bohlin & Kavraki's Lazy PRM, ref. [21]).
+//
+// Start and goal join the roadmap through valid straight edges to their nearest
+// vertices. A* finds the cheapest candidate path, where traversing edge (a, b)
+// costs
+//     w(a, b) = length(a, b) + cost_weight * (c(a) + c(b)) / 2,
+// c the learned vertex costs (0 at first). The candidate's vertices, then its
+// edges, are checked against the current environment (the problem's obstacles
+// included); what is invalid is flagged unusable and the search runs again.
+// Flags live in the query only (they reset after it); costs persist.
+//
+// Learning: every invalid configuration y found on a candidate -- an invalid
+// vertex, or the first invalid state along an invalid edge ("some configuration y
+// in a plan candidate", section III-C) -- bumps every vertex x by
+//     c_b(x, y) = q / (1 + (d(x, y) / r)^2);
+// a valid candidate unbumps (the same formula subtracted, floored at 0) around
+// each of its vertices.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "regrip/collision/world.hpp"
+#include "regrip/roadmap/graph.hpp"
+
+namespace regrip::object_planning {
+
+/// Validity of states and motions, as the planner sees it (a mock in tests).
+class ValidityOracle {
+ public:
+  virtual ~ValidityOracle() = default;
+  virtual bool stateValid(const Configuration& X) const = 0;
+  virtual bool motionValid(const Configuration& a, const Configuration& b) const = 0;
+  /// For an invalid motion: the fraction t of a -> b where it first becomes
+  /// invalid (where the cost bump goes). The default guesses the middle.
+  virtual double firstInvalidFraction(const Configuration&, const Configuration&) const { return 0.5; }
+};
+
+/// The oracle of a collision world, at the world's resolution.
+class WorldOracle : public ValidityOracle {
+ public:
+  explicit WorldOracle(const collision::CollisionWorld& world) : world_(world) {}
+  bool stateValid(const Configuration& X) const override { return world_.isValid(X); }
+  bool motionValid(const Configuration& a, const Configuration& b) const override { return world_.isMotionValid(a, b); }
+  double firstInvalidFraction(const Configuration& a, const Configuration& b) const override;
+
+ private:
+  const collision::CollisionWorld& world_;
+};
+
+struct LazyPlannerParams {
+  int connect_k = 10;              ///< nearest vertices tried when joining start / goal
+  double connect_radius = 0.15;    ///< ... within this distance [metric units]
+  double cost_weight = 1.0;        ///< weight of vertex costs against lengths
+  double bump_height = 0.05;       ///< q of the cost bump [metric units of path length]
+  double bump_radius = 0.03;       ///< r of the cost bump [metric units]
+  int max_candidates = 500;        ///< candidate paths before giving up
+  bool unbump_on_success = true;   ///< lower costs around a valid candidate's vertices
+
+  /// @throws InputError naming the field for an invalid value.
+  void validate() const;
+};
+
+enum class ObjectPlanStatus { kSolved, kStartNotConnected, kGoalNotConnected, kNoPath, kCandidateLimit };
+const char* toString(ObjectPlanStatus s);
+
+struct ObjectPlanStats {
+  int candidates = 0;
+  int vertices_checked = 0, edges_checked = 0;
+  int invalid_vertices = 0, invalid_edges = 0;
+  int bumps = 0;
+  double connect_s = 0, search_s = 0, validate_s = 0;
+};
+
+struct ObjectPlan {
+  ObjectPlanStatus status = ObjectPlanStatus::kNoPath;
+  std::vector<Configuration> path;      ///< start, roadmap vertices..., goal
+  std::vector<roadmap::VertexId> vertices;  ///< roadmap vertices of the path
+  double length = 0;                    ///< metric length of the path
+  ObjectPlanStats stats;
+  bool solved() const { return status == ObjectPlanStatus::kSolved; }
+};
+
+class LazyPlanner {
+ public:
+  explicit LazyPlanner(LazyPlannerParams params = {});
+
+  /// Plans start -> goal on `graph`, checking with `oracle`. Bumps and unbumps the
+  /// graph's vertex costs (persist them yourself if you want learning across runs).
+  ObjectPlan plan(roadmap::Graph& graph, const ValidityOracle& oracle, const Configuration& start,
+                  const Configuration& goal) const;
+
+  /// c_b(x, y) added to every vertex x (sign -1: the unbump, floored at 0).
+  void bump(roadmap::Graph& graph, const Configuration& y, double sign = +1.0) const;
+
+  const LazyPlannerParams& params() const { return params_; }
+
+ private:
+  LazyPlannerParams params_;
+};
+
+/// Metric length of a piecewise-straight path.
+double pathLength(const Metric& metric, const std::vector<Configuration>& path);
+
+}  // namespace regrip::object_planning
+
+namespace regrip::object_planning {
+
+/// Shortens a valid path with OMPL's PathSimplifier (random shortcuts, as MoveIt's
+/// simplification does), then re-validates every segment in `world` at its
+/// resolution; returns the input unchanged if the result does not validate.
+/// Random choices come from OMPL's generator (seeded by roadmap::seedOmpl).
+std::vector<Configuration> shortcutPath(const collision::CollisionWorld& world, const std::vector<Configuration>& path);
+
+}  // namespace regrip::object_planning

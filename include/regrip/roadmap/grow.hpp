@@ -1,0 +1,89 @@
+#pragma once
+// GrowRoadmap, the paper's Algorithm 1 (section III-A): a sparse roadmap of the
+// movable object grown one query (q_start, q_goal) at a time.
+//
+//  1. startNear, goalNear = vertices within r of q_start, q_goal.
+//  2. If the near vertices span other than one connected component (none, or
+//     several: the visibility rule of ref. [8]), or ULoop(q_start) or ULoop(q_goal)
+//     (the useful-cycle rule of ref. [9], below), add q_start and q_goal and join
+//     each to its near vertices by the straight edges that are valid.
+//  3. RunPlanner connects q_start and q_goal: nothing to do when the roadmap
+//     already joins them; else the straight motion if valid; else an OMPL planner
+//     (RRTConnect by default) within a budget. The path it returns is added
+//     sparsely: walking from q_start, a path state becomes a vertex only where a
+//     straight valid edge from the last vertex added cannot reach further.
+//
+// ULoop(q): let v1, v2 be the two nearest vertices within r of q, in one
+// component, that q sees (valid straight edges). q closes a useful cycle when the
+// roadmap's shortest path v1 -> v2 is longer than K * (d(v1, q) + d(q, v2)): the
+// new vertex shortens the roadmap substantially. K = 2 by default (ref. [9] uses
+// 1.5 - 3). The same rule is applied to the query itself: when the roadmap
+// joins q_start and q_goal only by a path longer than K * d(q_start, q_goal) and
+// the straight motion is valid, q_start, q_goal and that edge are added ("useful
+// cycle"). Without it an operator's second route through a narrow passage would
+// be dropped as redundant -- and lost exactly when an obstacle blocks the first.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "regrip/collision/world.hpp"
+#include "regrip/roadmap/graph.hpp"
+
+namespace regrip::roadmap {
+
+struct GrowParams {
+  double radius = 0.06;          ///< r: near-set radius [metric units, m]
+  double cycle_factor = 2.0;     ///< K of the useful-cycle rule
+  int max_near = 12;             ///< at most this many near vertices are tried per new vertex
+  std::string planner = "RRTConnect";
+  double planner_time_s = 10.0;  ///< wall-time guard of one RunPlanner call
+  /// Collision checks one RunPlanner call may spend: a budget in checks, not in
+  /// seconds, so the same seed grows the same roadmap on any machine.
+  std::uint64_t planner_check_budget = 2'000'000;
+  std::uint64_t seed = 1;
+
+  /// @throws InputError (field named) for a non-positive or non-finite value.
+  void validate() const;
+};
+
+struct GrowResult {
+  bool endpoints_added = false;  ///< step 2 added q_start and q_goal
+  bool connected = false;        ///< q_start and q_goal are joined in the roadmap afterwards
+  std::string how;               ///< "already connected", "useful cycle", "straight edge", "planner", "planner failed",
+                                 ///< "invalid endpoint"
+  int vertices_added = 0, edges_added = 0;
+  double seconds = 0;
+};
+
+class RoadmapGrower {
+ public:
+  /// `world` is the fixed object alone (no problem obstacles): the roadmap serves
+  /// every environment, and obstacles are handled lazily at query time.
+  RoadmapGrower(const collision::CollisionWorld& world, GrowParams params);
+
+  /// Algorithm 1 for one query. `cancel`, when set during a planner call, stops it.
+  GrowResult grow(Graph& graph, const Configuration& q_start, const Configuration& q_goal,
+                  const std::atomic<bool>* cancel = nullptr);
+
+  /// ULoop(q) as above (exposed for tests).
+  bool usefulCycle(const Graph& graph, const Configuration& q) const;
+
+ private:
+  /// Adds q as a vertex joined to its near vertices by valid straight edges;
+  /// returns its id and counts the edges added.
+  VertexId addConnected(Graph& graph, const Configuration& q, int& edges_added) const;
+  /// Adds the states of a valid path from a (a vertex) sparsely, ending at vertex b.
+  void addSparse(Graph& graph, VertexId a, VertexId b, const std::vector<Configuration>& path, GrowResult& r) const;
+  /// Shortest roadmap distance a -> b, entering and leaving through the vertices
+  /// within r that a and b see; infinity when the roadmap does not join them.
+  double roadmapDistance(const Graph& graph, const Configuration& a, const Configuration& b) const;
+  /// A vertex at distance 0 from q, if any (so a query repeated adds nothing).
+  std::optional<VertexId> existing(const Graph& graph, const Configuration& q) const;
+
+  const collision::CollisionWorld& world_;
+  GrowParams params_;
+  std::uint64_t runs_ = 0;
+};
+
+}  // namespace regrip::roadmap

@@ -1,0 +1,72 @@
+#pragma once
+// The roadmap store: one SQLite file holding a roadmap (vertices, edges), its
+// vertex costs, its grasp zones and metadata (format version, the hash of the
+// scene it was built for, build parameters, seed, build time). Every update is one
+// transaction, so a crash or Ctrl-C mid-growth leaves the last committed roadmap
+// intact. A store of another format version, or built for another scene, is
+// refused with an InputError naming the file and the field.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "regrip/roadmap/graph.hpp"
+
+struct sqlite3;
+
+namespace regrip::roadmap {
+
+/// z(x, g) for one roadmap vertex, one arm and one grasp of that arm's set
+/// (paper section III-B): how far [metric units] grasp g can be used along every
+/// edge leaving x (the minimum over those edges); 0 where g is infeasible at x.
+struct ZoneRecord {
+  VertexId vertex;
+  int arm;    ///< index into the robot's arm groups
+  int grasp;  ///< index into the grasp set
+  double length;
+};
+
+class RoadmapStore {
+ public:
+  static constexpr int kFormatVersion = 1;
+
+  /// Opens the store for the scene with `scene_hash`; creates it when missing and
+  /// `create` is true. @throws InputError when the file is not a regrip store, is of
+  /// another format version, or was built for another scene.
+  static RoadmapStore open(const std::filesystem::path& file, const std::string& scene_hash, bool create);
+  /// Opens an existing store whatever its scene (for `roadmap info`).
+  static RoadmapStore openForReading(const std::filesystem::path& file);
+
+  RoadmapStore(RoadmapStore&&) noexcept;
+  RoadmapStore& operator=(RoadmapStore&&) noexcept;
+  ~RoadmapStore();
+
+  const std::filesystem::path& file() const { return file_; }
+  Graph loadGraph(const Metric& metric) const;
+  /// Writes the vertices and edges of `graph` not yet in the store (ids must
+  /// extend the stored ones: graphs only grow) and all vertex costs, plus the given
+  /// metadata, in one transaction.
+  void saveGraph(const Graph& graph, const std::map<std::string, std::string>& metadata = {});
+  /// Overwrites all vertex costs (learning, paper Table II) in one transaction.
+  void saveCosts(const std::vector<double>& costs);
+
+  std::map<std::string, std::string> metadata() const;
+  std::string metadata(const std::string& key, const std::string& fallback = "") const;
+
+  /// Replaces the zones of the given vertices (all of them when `vertices` is
+  /// empty) by `zones`, and records `grasp_set_hash`, in one transaction.
+  void replaceZones(const std::vector<ZoneRecord>& zones, const std::vector<VertexId>& vertices,
+                    const std::string& grasp_set_hash);
+  std::vector<ZoneRecord> loadZones() const;
+  /// Vertices whose edges changed since zones were last computed for them.
+  std::vector<VertexId> verticesNeedingZones() const;
+
+ private:
+  RoadmapStore(std::filesystem::path file, sqlite3* db);
+  std::filesystem::path file_;
+  sqlite3* db_ = nullptr;
+};
+
+}  // namespace regrip::roadmap

@@ -1,0 +1,83 @@
+#pragma once
+// Scene and problem files (YAML; formats in docs/formats.md) and the puzzle
+// bundle that pairs them. A scene holds the fixed object (and its stand), the
+// movable object, the metric length L, the motion-check resolution and the
+// workspace bounds of the movable object; a problem set holds named start/goal
+// configurations, each with optional extra obstacles.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "regrip/collision/world.hpp"
+#include "regrip/core/configuration.hpp"
+#include "regrip/geometry/mesh.hpp"
+
+namespace regrip::scene {
+
+enum class Role { kFixed, kObstacle, kMovable };
+
+struct SceneObject {
+  std::string name;
+  Role role = Role::kFixed;
+  std::string shape_type;  ///< "box", "plate_with_holes", "torus_arc" or "mesh"
+  geometry::Shape shape;
+  Configuration pose;  ///< X_WB; ignored for the movable object
+};
+
+struct Scene {
+  std::filesystem::path file;
+  std::string name;
+  std::string description;
+  std::string robot;  ///< name of the robot the puzzle is meant for (later layers)
+  double metric_length = 0;      ///< L of the metric [m]
+  double motion_resolution = 0;  ///< motion-check step [metric units, m]
+  Eigen::Vector3d workspace_min, workspace_max;
+  std::vector<SceneObject> fixed;  ///< role fixed or obstacle
+  SceneObject movable;
+
+  /// The collision world of the scene alone (what the roadmap is built against).
+  collision::CollisionWorld world() const;
+  /// The world with extra obstacles added (a problem's, for instance).
+  collision::CollisionWorld world(const std::vector<SceneObject>& extra) const;
+  /// A hash of everything that decides validity: shapes, poses, L, resolution,
+  /// workspace. A roadmap built for one scene is refused by another.
+  std::string geometryHash() const;
+};
+
+struct Problem {
+  std::string name;
+  std::string description;
+  Configuration start, goal;
+  std::vector<SceneObject> obstacles;
+};
+
+struct ProblemSet {
+  std::filesystem::path file;
+  std::vector<Problem> problems;
+  /// @throws InputError naming the problems file when `name` is unknown.
+  const Problem& get(const std::string& name) const;
+  std::size_t indexOf(const std::string& name) const;
+};
+
+/// A puzzle directory: scene.yaml and problems.yaml (and, in later layers,
+/// queries.yaml and grasps.yaml).
+struct Puzzle {
+  std::filesystem::path dir;
+  Scene scene;
+  ProblemSet problems;
+  collision::CollisionWorld worldFor(const Problem& problem) const { return scene.world(problem.obstacles); }
+};
+
+/// @throws InputError (file + field) on any malformed, missing or out-of-range input.
+Scene loadScene(const std::filesystem::path& file);
+ProblemSet loadProblems(const std::filesystem::path& file);
+Puzzle loadPuzzle(const std::filesystem::path& dir);
+
+/// Throws InputError naming the problems file and the field when the problem's
+/// start or goal is invalid (in collision, outside the workspace).
+void validateProblem(const Puzzle& puzzle, const Problem& problem);
+
+/// The bundled ring-and-card puzzle's directory (data/puzzles/ring_card).
+std::filesystem::path bundledPuzzleDir();
+
+}  // namespace regrip::scene

@@ -1,0 +1,23 @@
+#pragma once
+// Subcommands of the `regrip` CLI. Each add* function registers one command
+// group; a command's callback throws InputError for bad input (main turns it
+// into one message and exit status 2).
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <string>
+
+namespace regrip::app {
+
+/// The --puzzle option shared by commands: the puzzle directory, default bundled.
+void addPuzzleOption(CLI::App& cmd, std::string& dir);
+std::filesystem::path puzzleDirOrDefault(const std::string& dir);
+
+void addSceneCommands(CLI::App& app);    // cmd_scene.cpp: scene check | export
+void addBenchCommands(CLI::App& app);    // cmd_bench.cpp: bench ompl | object (+ addRobotBenchCommands)
+void addRoadmapCommands(CLI::App& app);  // cmd_roadmap.cpp: roadmap build | info
+void addPlanCommands(CLI::App& app);     // cmd_plan.cpp: plan object
+void addRobotCommands(CLI::App& app);    // cmd_robot.cpp: grasps check, zones build | info
+void addRobotBenchCommands(CLI::App& bench);  // cmd_robot.cpp: bench ik (and other robot kernels)
+void addViewCommands(CLI::App& app);     // cmd_view.cpp: view
+
+}  // namespace regrip::app

@@ -1,0 +1,202 @@
+#include "regrip/roadmap/grow.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "regrip/core/error.hpp"
+#include "regrip/roadmap/ompl_adapter.hpp"
+#include "regrip/roadmap/search.hpp"
+
+namespace regrip::roadmap {
+
+void GrowParams::validate() const {
+  auto pos = [](double v, const char* f) {
+    if (!(v > 0) || !std::isfinite(v)) throw InputError("", f, "must be a positive number");
+  };
+  pos(radius, "radius");
+  pos(cycle_factor, "cycle_factor");
+  pos(planner_time_s, "planner_time_s");
+  if (cycle_factor < 1) throw InputError("", "cycle_factor", "must be at least 1");
+  if (max_near < 1) throw InputError("", "max_near", "must be at least 1");
+}
+
+RoadmapGrower::RoadmapGrower(const collision::CollisionWorld& world, GrowParams params)
+    : world_(world), params_(std::move(params)) {
+  params_.validate();
+}
+
+std::optional<VertexId> RoadmapGrower::existing(const Graph& graph, const Configuration& q) const {
+  for (VertexId v : graph.near(q, 1e-9)) return v;
+  return std::nullopt;
+}
+
+VertexId RoadmapGrower::addConnected(Graph& graph, const Configuration& q, int& edges_added) const {
+  if (auto v = existing(graph, q)) return *v;
+  std::vector<VertexId> near = graph.near(q, params_.radius);
+  if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
+  const VertexId v = graph.addVertex(q);
+  for (VertexId n : near)
+    if (world_.isMotionValid(q, graph.vertex(n))) {
+      graph.addEdge(v, n);
+      ++edges_added;
+    }
+  return v;
+}
+
+bool RoadmapGrower::usefulCycle(const Graph& graph, const Configuration& q) const {
+  std::vector<VertexId> near = graph.near(q, params_.radius);
+  if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
+  const auto comp = graph.components();
+  // The two nearest vertices q sees that share a component.
+  std::vector<VertexId> seen;
+  VertexId v1 = -1, v2 = -1;
+  for (VertexId n : near) {
+    if (!world_.isMotionValid(q, graph.vertex(n))) continue;
+    for (VertexId s : seen)
+      if (comp[s] == comp[n]) {
+        v1 = s;
+        v2 = n;
+        break;
+      }
+    if (v1 >= 0) break;
+    seen.push_back(n);
+  }
+  if (v1 < 0) return false;
+  const Metric& m = graph.metric();
+  const double via = m(graph.vertex(v1), q) + m(q, graph.vertex(v2));
+  const double bound = params_.cycle_factor * via;
+  const SearchGraph sg{graph, {}, {}};
+  const auto r = astar(
+      sg, v1, v2, [](int, VertexId, VertexId, double len) { return len; }, [](VertexId) { return true; }, bound);
+  return !r.found;  // no roadmap path within K times the detour through q
+}
+
+double RoadmapGrower::roadmapDistance(const Graph& graph, const Configuration& a, const Configuration& b) const {
+  // a and b join the roadmap (as extra search vertices) through the near vertices
+  // they see; the shortest path between them is then an ordinary A* query.
+  SearchGraph sg{graph, {a, b}, {}};
+  const VertexId A = graph.vertexCount(), B = A + 1;
+  for (const auto& [self, X] : {std::pair{A, a}, std::pair{B, b}}) {
+    if (auto v = existing(graph, X)) {
+      sg.extra_edges.push_back({self, *v, 0.0});
+      continue;
+    }
+    std::vector<VertexId> near = graph.near(X, params_.radius);
+    if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
+    for (VertexId n : near)
+      if (world_.isMotionValid(X, graph.vertex(n))) sg.extra_edges.push_back({self, n, graph.metric()(X, graph.vertex(n))});
+  }
+  const auto r = astar(
+      sg, A, B, [](int, VertexId, VertexId, double len) { return len; }, [](VertexId) { return true; });
+  return r.found ? r.cost : std::numeric_limits<double>::infinity();
+}
+
+void RoadmapGrower::addSparse(Graph& graph, VertexId a, VertexId b, const std::vector<Configuration>& path,
+                              GrowResult& r) const {
+  VertexId anchor = a;
+  std::size_t i = 0;
+  while (true) {
+    // Farthest state reachable from the anchor in a straight line, scanning forward.
+    std::size_t j = i + 1;
+    while (j + 1 < path.size() && world_.isMotionValid(graph.vertex(anchor), path[j + 1])) ++j;
+    if (j + 1 >= path.size() && world_.isMotionValid(graph.vertex(anchor), graph.vertex(b))) {
+      if (anchor != b) {
+        graph.addEdge(anchor, b);
+        ++r.edges_added;
+      }
+      return;
+    }
+    // path[j] is reachable (the planner's own segments are valid), path[j+1] is not.
+    const VertexId v = graph.addVertex(path[j]);
+    ++r.vertices_added;
+    graph.addEdge(anchor, v);
+    ++r.edges_added;
+    // Join the new vertex to roadmap vertices of other components it sees: that is
+    // where a sparse roadmap gains connectivity (visibility rule).
+    const auto comp = graph.components();
+    std::vector<VertexId> near = graph.near(path[j], params_.radius);
+    if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
+    for (VertexId n : near)
+      if (n != v && comp[n] != comp[v] && world_.isMotionValid(path[j], graph.vertex(n))) {
+        graph.addEdge(v, n);
+        ++r.edges_added;
+      }
+    anchor = v;
+    i = j;
+  }
+}
+
+GrowResult RoadmapGrower::grow(Graph& graph, const Configuration& qs, const Configuration& qg,
+                               const std::atomic<bool>* cancel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GrowResult r;
+  auto finish = [&](const char* how) {
+    r.how = how;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
+  if (!world_.isValid(qs) || !world_.isValid(qg)) return finish("invalid endpoint");
+
+  // Step 1-2: near sets, their components, the visibility and useful-cycle rules.
+  auto limitedNear = [&](const Configuration& q) {
+    auto n = graph.near(q, params_.radius);
+    if (int(n.size()) > params_.max_near) n.resize(params_.max_near);
+    return n;
+  };
+  const auto comp = graph.components();
+  std::set<int> cCs;
+  for (VertexId v : limitedNear(qs)) cCs.insert(comp[v]);
+  for (VertexId v : limitedNear(qg)) cCs.insert(comp[v]);
+  const bool add = cCs.size() != 1 || usefulCycle(graph, qs) || usefulCycle(graph, qg);
+
+  std::optional<VertexId> vs = existing(graph, qs), vg = existing(graph, qg);
+  const int v0 = graph.vertexCount();
+  if (add) {
+    r.endpoints_added = true;
+    vs = addConnected(graph, qs, r.edges_added);
+    vg = addConnected(graph, qg, r.edges_added);
+  }
+
+  // Step 3, RunPlanner. Already joined: the roadmap answers the query -- unless
+  // its answer is a detour. The useful-cycle rule of ref. [9] applied to the query
+  // itself: when the roadmap's path q_start -> q_goal is longer than K times the
+  // straight motion and that motion is valid, the edge is worth adding (so an
+  // operator's alternative route survives next to the first one).
+  const double detour = roadmapDistance(graph, qs, qg);
+  if (detour < std::numeric_limits<double>::infinity()) {
+    r.connected = true;
+    if (detour <= params_.cycle_factor * graph.metric()(qs, qg) || !world_.isMotionValid(qs, qg)) {
+      r.vertices_added = graph.vertexCount() - v0;
+      return finish("already connected");
+    }
+    if (!vs) vs = addConnected(graph, qs, r.edges_added);
+    if (!vg) vg = addConnected(graph, qg, r.edges_added);
+    if (!graph.findEdge(*vs, *vg)) {
+      graph.addEdge(*vs, *vg);
+      ++r.edges_added;
+    }
+    r.vertices_added = graph.vertexCount() - v0;
+    return finish("useful cycle");
+  }
+  if (!vs) vs = addConnected(graph, qs, r.edges_added);
+  if (!vg) vg = addConnected(graph, qg, r.edges_added);
+  r.vertices_added = graph.vertexCount() - v0;
+  if (world_.isMotionValid(qs, qg)) {
+    graph.addEdge(*vs, *vg);
+    ++r.edges_added;
+    r.connected = true;
+    return finish("straight edge");
+  }
+  const OmplRun run =
+      runOmplPlanner(world_, qs, qg, params_.planner, params_.planner_time_s, params_.planner_check_budget, cancel);
+  ++runs_;
+  if (!run.solved) return finish("planner failed");
+  addSparse(graph, *vs, *vg, run.path, r);
+  r.vertices_added = graph.vertexCount() - v0;
+  r.connected = true;
+  return finish("planner");
+}
+
+}  // namespace regrip::roadmap

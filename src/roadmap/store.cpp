@@ -1,0 +1,296 @@
+#include "regrip/roadmap/store.hpp"
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <ctime>
+#include <set>
+#include <stdexcept>
+
+#include "regrip/core/error.hpp"
+
+namespace regrip::roadmap {
+
+namespace {
+
+// Schema, version 1. Ids are the graph's dense indices.
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS vertices(
+  id INTEGER PRIMARY KEY, px REAL NOT NULL, py REAL NOT NULL, pz REAL NOT NULL,
+  qw REAL NOT NULL, qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL,
+  cost REAL NOT NULL DEFAULT 0,
+  zones_stale INTEGER NOT NULL DEFAULT 1);
+CREATE TABLE IF NOT EXISTS edges(
+  id INTEGER PRIMARY KEY, a INTEGER NOT NULL REFERENCES vertices(id),
+  b INTEGER NOT NULL REFERENCES vertices(id), length REAL NOT NULL);
+CREATE TABLE IF NOT EXISTS zones(
+  vertex INTEGER NOT NULL REFERENCES vertices(id), arm INTEGER NOT NULL, grasp INTEGER NOT NULL,
+  length REAL NOT NULL, PRIMARY KEY(vertex, arm, grasp));
+)sql";
+
+/// A prepared statement that finalizes itself.
+class Stmt {
+ public:
+  Stmt(sqlite3* db, const char* sql, const std::string& file) : db_(db), file_(file) {
+    if (sqlite3_prepare_v2(db, sql, -1, &s_, nullptr) != SQLITE_OK) fail("prepare");
+  }
+  ~Stmt() { sqlite3_finalize(s_); }
+  Stmt& bind(int i, double v) { return check(sqlite3_bind_double(s_, i, v)); }
+  Stmt& bind(int i, long long v) { return check(sqlite3_bind_int64(s_, i, v)); }
+  Stmt& bind(int i, int v) { return check(sqlite3_bind_int64(s_, i, v)); }
+  Stmt& bind(int i, const std::string& v) {
+    return check(sqlite3_bind_text(s_, i, v.c_str(), int(v.size()), SQLITE_TRANSIENT));
+  }
+  bool step() {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    fail("step");
+  }
+  void run() {
+    step();
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
+  }
+  double real(int c) const { return sqlite3_column_double(s_, c); }
+  long long integer(int c) const { return sqlite3_column_int64(s_, c); }
+  std::string text(int c) const {
+    const auto* t = sqlite3_column_text(s_, c);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
+
+ private:
+  Stmt& check(int rc) {
+    if (rc != SQLITE_OK) fail("bind");
+    return *this;
+  }
+  [[noreturn]] void fail(const char* what) {
+    throw InputError(file_, "", std::string("roadmap store: SQLite ") + what + ": " + sqlite3_errmsg(db_));
+  }
+  sqlite3* db_;
+  sqlite3_stmt* s_ = nullptr;
+  std::string file_;
+};
+
+void exec(sqlite3* db, const char* sql, const std::string& file) {
+  char* err = nullptr;
+  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err ? err : sqlite3_errmsg(db);
+    sqlite3_free(err);
+    throw InputError(file, "", "roadmap store: " + msg);
+  }
+}
+
+/// One write transaction: committed by commit(), rolled back if destroyed before.
+class Transaction {
+ public:
+  Transaction(sqlite3* db, const std::string& file) : db_(db), file_(file) { exec(db, "BEGIN IMMEDIATE", file); }
+  ~Transaction() {
+    if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  void commit() {
+    exec(db_, "COMMIT", file_);
+    done_ = true;
+  }
+
+ private:
+  sqlite3* db_;
+  std::string file_;
+  bool done_ = false;
+};
+
+std::string nowIso() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+sqlite3* openDb(const std::filesystem::path& file, bool create) {
+  sqlite3* db = nullptr;
+  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+  if (sqlite3_open_v2(file.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+    const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close(db);
+    throw InputError(file.string(), "", "cannot open roadmap store: " + msg);
+  }
+  sqlite3_busy_timeout(db, 5000);
+  return db;
+}
+
+}  // namespace
+
+RoadmapStore::RoadmapStore(std::filesystem::path file, sqlite3* db) : file_(std::move(file)), db_(db) {}
+RoadmapStore::RoadmapStore(RoadmapStore&& o) noexcept : file_(std::move(o.file_)), db_(o.db_) { o.db_ = nullptr; }
+RoadmapStore& RoadmapStore::operator=(RoadmapStore&& o) noexcept {
+  if (this != &o) {
+    sqlite3_close(db_);
+    file_ = std::move(o.file_);
+    db_ = o.db_;
+    o.db_ = nullptr;
+  }
+  return *this;
+}
+RoadmapStore::~RoadmapStore() { sqlite3_close(db_); }
+
+RoadmapStore RoadmapStore::openForReading(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw InputError(file.string(), "", "roadmap store not found");
+  RoadmapStore s(file, openDb(file, false));
+  // Any query fails on a file that is not SQLite; a SQLite file without our meta
+  // table is not a regrip store.
+  bool hasMeta = false;
+  try {
+    Stmt q(s.db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'", file.string());
+    hasMeta = q.step() && q.integer(0) == 1;
+  } catch (const InputError&) {
+    throw InputError(file.string(), "", "not a regrip roadmap store (not an SQLite database)");
+  }
+  if (!hasMeta) throw InputError(file.string(), "", "not a regrip roadmap store (no meta table)");
+  const std::string v = s.metadata("format_version");
+  if (v != std::to_string(kFormatVersion))
+    throw InputError(file.string(), "format_version",
+                     "roadmap store of format version " + (v.empty() ? std::string("(none)") : v) +
+                         "; this regrip reads version " + std::to_string(kFormatVersion) + " (rebuild the roadmap)");
+  return s;
+}
+
+RoadmapStore RoadmapStore::open(const std::filesystem::path& file, const std::string& scene_hash, bool create) {
+  if (!std::filesystem::exists(file)) {
+    if (!create) throw InputError(file.string(), "", "roadmap store not found (build one with `regrip roadmap build`)");
+    // Create it whole in one transaction: schema and identity together.
+    const auto tmp = std::filesystem::path(file.string() + ".tmp");
+    std::filesystem::remove(tmp);
+    {
+      RoadmapStore s(tmp, openDb(tmp, true));
+      Transaction t(s.db_, tmp.string());
+      exec(s.db_, kSchema, tmp.string());
+      Stmt ins(s.db_, "INSERT INTO meta(key, value) VALUES(?, ?)", tmp.string());
+      for (const auto& [k, v] : std::map<std::string, std::string>{{"format_version", std::to_string(kFormatVersion)},
+                                                                   {"scene_hash", scene_hash},
+                                                                   {"created", nowIso()}})
+        ins.bind(1, k).bind(2, v).run();
+      t.commit();
+    }
+    std::filesystem::rename(tmp, file);  // a store either exists whole or not at all
+  }
+  RoadmapStore s = openForReading(file);
+  const std::string h = s.metadata("scene_hash");
+  if (h != scene_hash)
+    throw InputError(file.string(), "scene_hash",
+                     "roadmap store was built for another scene (geometry hash " + h + ", this scene's is " + scene_hash +
+                         "); use another --store or rebuild");
+  return s;
+}
+
+Graph RoadmapStore::loadGraph(const Metric& metric) const {
+  Graph g(metric);
+  Stmt v(db_, "SELECT id, px, py, pz, qw, qx, qy, qz, cost FROM vertices ORDER BY id", file_.string());
+  while (v.step()) {
+    if (v.integer(0) != g.vertexCount())
+      throw InputError(file_.string(), "vertices", "vertex ids are not dense (corrupt store)");
+    const Configuration X({v.real(1), v.real(2), v.real(3)}, Eigen::Quaterniond(v.real(4), v.real(5), v.real(6), v.real(7)));
+    if (!X.isValid(1e-9)) throw InputError(file_.string(), "vertices", "vertex " + std::to_string(v.integer(0)) + " is not a valid pose");
+    g.addVertex(X, v.real(8));
+  }
+  Stmt e(db_, "SELECT id, a, b FROM edges ORDER BY id", file_.string());
+  while (e.step()) {
+    const long long a = e.integer(1), b = e.integer(2);
+    if (e.integer(0) != g.edgeCount() || a < 0 || b < 0 || a >= g.vertexCount() || b >= g.vertexCount() || a == b)
+      throw InputError(file_.string(), "edges", "edge " + std::to_string(e.integer(0)) + " is malformed (corrupt store)");
+    g.addEdge(int(a), int(b));
+  }
+  return g;
+}
+
+void RoadmapStore::saveGraph(const Graph& g, const std::map<std::string, std::string>& metadata) {
+  Transaction t(db_, file_.string());
+  long long nv = 0, ne = 0;
+  {
+    Stmt c(db_, "SELECT (SELECT count(*) FROM vertices), (SELECT count(*) FROM edges)", file_.string());
+    c.step();
+    nv = c.integer(0);
+    ne = c.integer(1);
+  }
+  REGRIP_CHECK(g.vertexCount() >= nv && g.edgeCount() >= ne, "a stored roadmap only grows");
+  Stmt iv(db_, "INSERT INTO vertices(id, px, py, pz, qw, qx, qy, qz, cost) VALUES(?,?,?,?,?,?,?,?,?)", file_.string());
+  for (VertexId v = VertexId(nv); v < g.vertexCount(); ++v) {
+    const auto& X = g.vertex(v);
+    iv.bind(1, v).bind(2, X.p.x()).bind(3, X.p.y()).bind(4, X.p.z());
+    iv.bind(5, X.q.w()).bind(6, X.q.x()).bind(7, X.q.y()).bind(8, X.q.z()).bind(9, g.cost(v)).run();
+  }
+  Stmt ie(db_, "INSERT INTO edges(id, a, b, length) VALUES(?,?,?,?)", file_.string());
+  Stmt stale(db_, "UPDATE vertices SET zones_stale = 1 WHERE id IN (?, ?)", file_.string());
+  for (EdgeId e = EdgeId(ne); e < g.edgeCount(); ++e) {
+    const auto& E = g.edge(e);
+    ie.bind(1, e).bind(2, E.a).bind(3, E.b).bind(4, E.length).run();
+    stale.bind(1, E.a).bind(2, E.b).run();  // z(x, g) is a minimum over x's edges
+  }
+  Stmt uc(db_, "UPDATE vertices SET cost = ? WHERE id = ?", file_.string());
+  for (VertexId v = 0; v < VertexId(nv); ++v) uc.bind(1, g.cost(v)).bind(2, v).run();
+  Stmt um(db_, "INSERT INTO meta(key, value) VALUES(?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value",
+          file_.string());
+  for (const auto& [k, v] : metadata) {
+    REGRIP_CHECK(k != "format_version" && k != "scene_hash", "store identity is fixed at creation");
+    um.bind(1, k).bind(2, v).run();
+  }
+  t.commit();
+}
+
+void RoadmapStore::saveCosts(const std::vector<double>& costs) {
+  Transaction t(db_, file_.string());
+  Stmt uc(db_, "UPDATE vertices SET cost = ? WHERE id = ?", file_.string());
+  for (std::size_t v = 0; v < costs.size(); ++v) uc.bind(1, costs[v]).bind(2, int(v)).run();
+  t.commit();
+}
+
+std::map<std::string, std::string> RoadmapStore::metadata() const {
+  std::map<std::string, std::string> m;
+  Stmt q(db_, "SELECT key, value FROM meta ORDER BY key", file_.string());
+  while (q.step()) m[q.text(0)] = q.text(1);
+  return m;
+}
+
+std::string RoadmapStore::metadata(const std::string& key, const std::string& fallback) const {
+  Stmt q(db_, "SELECT value FROM meta WHERE key = ?", file_.string());
+  q.bind(1, key);
+  return q.step() ? q.text(0) : fallback;
+}
+
+void RoadmapStore::replaceZones(const std::vector<ZoneRecord>& zones, const std::vector<VertexId>& vertices,
+                                const std::string& grasp_set_hash) {
+  Transaction t(db_, file_.string());
+  if (vertices.empty()) {
+    exec(db_, "DELETE FROM zones", file_.string());
+    exec(db_, "UPDATE vertices SET zones_stale = 0", file_.string());
+  } else {
+    Stmt d(db_, "DELETE FROM zones WHERE vertex = ?", file_.string());
+    Stmt f(db_, "UPDATE vertices SET zones_stale = 0 WHERE id = ?", file_.string());
+    for (VertexId v : vertices) {
+      d.bind(1, v).run();
+      f.bind(1, v).run();
+    }
+  }
+  Stmt ins(db_, "INSERT OR REPLACE INTO zones(vertex, arm, grasp, length) VALUES(?,?,?,?)", file_.string());
+  for (const auto& z : zones) ins.bind(1, z.vertex).bind(2, z.arm).bind(3, z.grasp).bind(4, z.length).run();
+  Stmt um(db_, "INSERT INTO meta(key, value) VALUES('grasp_set_hash', ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value",
+          file_.string());
+  um.bind(1, grasp_set_hash).run();
+  t.commit();
+}
+
+std::vector<ZoneRecord> RoadmapStore::loadZones() const {
+  std::vector<ZoneRecord> out;
+  Stmt q(db_, "SELECT vertex, arm, grasp, length FROM zones ORDER BY vertex, arm, grasp", file_.string());
+  while (q.step()) out.push_back({int(q.integer(0)), int(q.integer(1)), int(q.integer(2)), q.real(3)});
+  return out;
+}
+
+std::vector<VertexId> RoadmapStore::verticesNeedingZones() const {
+  std::vector<VertexId> out;
+  Stmt q(db_, "SELECT id FROM vertices WHERE zones_stale = 1 ORDER BY id", file_.string());
+  while (q.step()) out.push_back(int(q.integer(0)));
+  return out;
+}
+
+}  // namespace regrip::roadmap

@@ -1,0 +1,273 @@
+#include "regrip/scene/scene.hpp"
+
+#include <cstdlib>
+#include <cstring>
+
+#include "detail/yaml_reader.hpp"
+#include "regrip/geometry/mesh_io.hpp"
+#include "regrip/geometry/shapes.hpp"
+
+namespace regrip::scene {
+
+namespace {
+
+using detail::Reader;
+namespace fs = std::filesystem;
+
+constexpr const char* kSceneFormat = "regrip-scene/1";
+constexpr const char* kProblemsFormat = "regrip-problems/1";
+
+void checkFormat(const Reader& top, const char* expected) {
+  const std::string f = top["format"].string();
+  if (f != expected) top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + expected + "')");
+}
+
+geometry::Shape readShape(const Reader& r, const fs::path& baseDir, std::string& type) {
+  type = r["type"].string();
+  if (type == "box") {
+    r.onlyKeys({"type", "size"});
+    const Eigen::Vector3d s = r["size"].vec3();
+    if ((s.array() <= 0).any()) r["size"].fail("box sides must be positive");
+    return geometry::Shape::box(s);
+  }
+  if (type == "plate_with_holes") {
+    r.onlyKeys({"type", "size", "holes", "segments_per_side"});
+    geometry::PlateParams P;
+    const Eigen::Vector3d s = r["size"].vec3();
+    if ((s.array() <= 0).any()) r["size"].fail("plate sizes [width, height, thickness] must be positive");
+    P.width = s.x();
+    P.height = s.y();
+    P.thickness = s.z();
+    if (r.has("segments_per_side")) P.hole_segments_per_side = r["segments_per_side"].integer();
+    if (r.has("holes")) {
+      const Reader holes = r["holes"];
+      for (std::size_t i = 0; i < holes.size(); ++i) {
+        holes[i].onlyKeys({"center", "radius"});
+        P.holes.push_back({holes[i]["center"].vec2(), holes[i]["radius"].positive()});
+      }
+    }
+    try {
+      return geometry::Shape::fromMesh(geometry::plateWithHoles(P));
+    } catch (const InputError& e) {
+      throw InputError(r.file(), r.path() + "." + e.field(), e.message());
+    }
+  }
+  if (type == "torus_arc") {
+    r.onlyKeys({"type", "major_radius", "minor_radius", "gap_width", "ring_segments", "tube_segments"});
+    geometry::TorusArcParams P;
+    P.major_radius = r["major_radius"].positive();
+    P.minor_radius = r["minor_radius"].positive();
+    if (P.minor_radius >= P.major_radius) r["minor_radius"].fail("must be smaller than major_radius");
+    const double w = r.has("gap_width") ? r["gap_width"].number() : 0.0;
+    if (w < 0 || w >= 2 * (P.major_radius - P.minor_radius)) r["gap_width"].fail("must be in [0, 2 (major - minor))");
+    P.gap_angle = w > 0 ? geometry::gapAngleForWidth(P.major_radius, P.minor_radius, w) : 0.0;
+    if (r.has("ring_segments")) P.ring_segments = r["ring_segments"].integer();
+    if (r.has("tube_segments")) P.tube_segments = r["tube_segments"].integer();
+    if (P.ring_segments < 8) r["ring_segments"].fail("must be at least 8");
+    if (P.tube_segments < 6) r["tube_segments"].fail("must be at least 6");
+    return geometry::Shape::fromMesh(geometry::torusArc(P));
+  }
+  if (type == "mesh") {
+    r.onlyKeys({"type", "file", "scale"});
+    const fs::path file = baseDir / r["file"].string();
+    const double scale = r.has("scale") ? r["scale"].positive() : 1.0;
+    try {
+      return geometry::Shape::fromMesh(geometry::loadMesh(file, scale));
+    } catch (const InputError& e) {
+      throw InputError(r.file(), r.path() + ".file", e.message() + " (" + file.string() + ")");
+    }
+  }
+  r["type"].fail("unknown shape type '" + type + "' (box, plate_with_holes, torus_arc, mesh)");
+}
+
+SceneObject readObject(const Reader& r, const fs::path& baseDir, bool roleAllowed) {
+  r.onlyKeys({"name", "role", "shape", "pose"});
+  SceneObject o;
+  o.name = r["name"].string();
+  if (roleAllowed) {
+    const std::string role = r["role"].string();
+    if (role == "fixed")
+      o.role = Role::kFixed;
+    else if (role == "obstacle")
+      o.role = Role::kObstacle;
+    else if (role == "movable")
+      o.role = Role::kMovable;
+    else
+      r["role"].fail("unknown role '" + role + "' (fixed, obstacle, movable)");
+  } else {
+    o.role = Role::kObstacle;
+  }
+  o.shape = readShape(r["shape"], baseDir, o.shape_type);
+  if (r.has("pose")) o.pose = r["pose"].pose();
+  return o;
+}
+
+// FNV-1a over the bytes of the values that decide validity.
+struct Hasher {
+  std::uint64_t h = 1469598103934665603ULL;
+  void bytes(const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ULL;
+  }
+  void num(double v) { bytes(&v, sizeof v); }
+  void str(const std::string& s) { bytes(s.data(), s.size()); num(double(s.size())); }
+  void vec(const Eigen::Vector3d& v) { num(v.x()); num(v.y()); num(v.z()); }
+  void pose(const Configuration& X) { vec(X.p); num(X.q.w()); num(X.q.x()); num(X.q.y()); num(X.q.z()); }
+  void shape(const geometry::Shape& s) {
+    num(double(s.kind));
+    vec(s.box_size);
+    for (const auto& v : s.mesh->vertices) vec(v);
+    for (const auto& t : s.mesh->triangles) bytes(t.data(), sizeof(int) * 3);
+  }
+};
+
+}  // namespace
+
+collision::CollisionWorld Scene::world() const { return world({}); }
+
+collision::CollisionWorld Scene::world(const std::vector<SceneObject>& extra) const {
+  collision::CollisionWorld w(Metric(metric_length), motion_resolution);
+  w.setMovable(movable.name, movable.shape);
+  for (const auto& o : fixed) w.addFixed(o.name, o.shape, o.pose, o.role == Role::kObstacle);
+  for (const auto& o : extra) w.addFixed(o.name, o.shape, o.pose, true);
+  w.setWorkspace(workspace_min, workspace_max);
+  return w;
+}
+
+std::string Scene::geometryHash() const {
+  Hasher h;
+  h.num(metric_length);
+  h.num(motion_resolution);
+  h.vec(workspace_min);
+  h.vec(workspace_max);
+  h.str(movable.name);
+  h.shape(movable.shape);
+  for (const auto& o : fixed) {
+    h.str(o.name);
+    h.num(double(o.role));
+    h.shape(o.shape);
+    h.pose(o.pose);
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h.h));
+  return buf;
+}
+
+Scene loadScene(const fs::path& file) {
+  const Reader top = Reader::loadFile(file.string());
+  top.onlyKeys({"format", "name", "description", "robot", "metric_length", "motion_resolution", "workspace", "objects"});
+  checkFormat(top, kSceneFormat);
+  Scene s;
+  s.file = file;
+  s.name = top["name"].string();
+  s.description = top.stringOr("description", "");
+  s.robot = top.stringOr("robot", "");
+  s.metric_length = top["metric_length"].positive();
+  s.motion_resolution = top["motion_resolution"].positive();
+  const Reader ws = top["workspace"];
+  ws.onlyKeys({"min", "max"});
+  s.workspace_min = ws["min"].vec3();
+  s.workspace_max = ws["max"].vec3();
+  if (!((s.workspace_min.array() < s.workspace_max.array()).all())) ws.fail("min must be below max on every axis");
+  const Reader objs = top["objects"];
+  bool haveMovable = false;
+  const fs::path base = file.parent_path();
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    SceneObject o = readObject(objs[i], base, true);
+    for (const auto& f : s.fixed)
+      if (f.name == o.name) objs[i]["name"].fail("duplicate object name '" + o.name + "'");
+    if (o.role == Role::kMovable) {
+      if (haveMovable) objs[i]["role"].fail("a scene has exactly one movable object");
+      if (objs[i].has("pose")) objs[i]["pose"].fail("the movable object's pose comes from the problems, not the scene");
+      haveMovable = true;
+      s.movable = std::move(o);
+    } else {
+      s.fixed.push_back(std::move(o));
+    }
+  }
+  if (!haveMovable) objs.fail("no object has role 'movable'");
+  if (s.movable.name.empty()) objs.fail("the movable object needs a name");
+  for (const auto& f : s.fixed)
+    if (f.name == s.movable.name) objs.fail("duplicate object name '" + f.name + "'");
+  // The metric bounds point displacement only if the object fits in radius L.
+  double rmax = 0;
+  for (const auto& v : s.movable.shape.mesh->vertices) rmax = std::max(rmax, v.norm());
+  if (rmax > 1.5 * s.metric_length)
+    top["metric_length"].fail("the movable object reaches " + std::to_string(rmax) +
+                              " m from its origin; L should be about its radius");
+  return s;
+}
+
+ProblemSet loadProblems(const fs::path& file) {
+  const Reader top = Reader::loadFile(file.string());
+  top.onlyKeys({"format", "problems"});
+  checkFormat(top, kProblemsFormat);
+  ProblemSet set;
+  set.file = file;
+  const Reader list = top["problems"];
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Reader r = list[i];
+    r.onlyKeys({"name", "description", "start", "goal", "obstacles"});
+    Problem p;
+    p.name = r["name"].string();
+    for (const auto& q : set.problems)
+      if (q.name == p.name) r["name"].fail("duplicate problem name '" + p.name + "'");
+    p.description = r.stringOr("description", "");
+    p.start = r["start"].pose();
+    p.goal = r["goal"].pose();
+    if (r.has("obstacles")) {
+      const Reader obs = r["obstacles"];
+      for (std::size_t k = 0; k < obs.size(); ++k) p.obstacles.push_back(readObject(obs[k], file.parent_path(), false));
+    }
+    set.problems.push_back(std::move(p));
+  }
+  if (set.problems.empty()) list.fail("no problems");
+  return set;
+}
+
+const Problem& ProblemSet::get(const std::string& name) const { return problems[indexOf(name)]; }
+
+std::size_t ProblemSet::indexOf(const std::string& name) const {
+  std::string names;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    if (problems[i].name == name) return i;
+    names += (names.empty() ? "" : ", ") + problems[i].name;
+  }
+  throw InputError(file.string(), "problems", "no problem named '" + name + "' (have: " + names + ")");
+}
+
+Puzzle loadPuzzle(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir.string(), "", "puzzle directory not found");
+  Puzzle p;
+  p.dir = dir;
+  p.scene = loadScene(dir / "scene.yaml");
+  p.problems = loadProblems(dir / "problems.yaml");
+  for (const auto& pr : p.problems.problems)
+    for (const auto& o : pr.obstacles)
+      if (o.name == p.scene.movable.name ||
+          std::any_of(p.scene.fixed.begin(), p.scene.fixed.end(), [&](const SceneObject& f) { return f.name == o.name; }))
+        throw InputError(p.problems.file.string(), "problems." + pr.name + ".obstacles",
+                         "obstacle name '" + o.name + "' is already a scene object's");
+  return p;
+}
+
+void validateProblem(const Puzzle& puzzle, const Problem& problem) {
+  const auto world = puzzle.worldFor(problem);
+  const std::size_t i = puzzle.problems.indexOf(problem.name);
+  for (const char* which : {"start", "goal"}) {
+    const Configuration& X = std::strcmp(which, "start") == 0 ? problem.start : problem.goal;
+    const auto rep = world.check(X);
+    if (!rep.valid)
+      throw InputError(puzzle.problems.file.string(), "problems[" + std::to_string(i) + "]." + which,
+                       "problem '" + problem.name + "': " + which +
+                           (rep.hit == "workspace bounds" ? std::string(" is outside the workspace bounds")
+                                                          : " is in collision with '" + rep.hit + "'"));
+  }
+}
+
+fs::path bundledPuzzleDir() {
+  if (const char* env = std::getenv("REGRIP_DATA_DIR")) return fs::path(env) / "puzzles" / "ring_card";
+  return fs::path(REGRIP_DATA_DIR) / "puzzles" / "ring_card";
+}
+
+}  // namespace regrip::scene

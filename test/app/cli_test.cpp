@@ -1,0 +1,196 @@
+// The regrip executable: outputs, exit statuses (2 for bad input), and stores
+// that survive a killed or interrupted build.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "regrip/roadmap/store.hpp"
+#include "regrip/scene/scene.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(REGRIP_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), out};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / (std::string("regrip_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "puzzle");
+    for (const char* f : {"scene.yaml", "problems.yaml", "queries.yaml"})
+      fs::copy(regrip::scene::bundledPuzzleDir() / f, dir_ / "puzzle" / f);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void replaceIn(const std::string& file, const std::string& from, const std::string& to) {
+    std::ifstream in(dir_ / "puzzle" / file);
+    std::string s{std::istreambuf_iterator<char>(in), {}};
+    const auto i = s.find(from);
+    ASSERT_NE(i, std::string::npos);
+    s.replace(i, from.size(), to);
+    std::ofstream(dir_ / "puzzle" / file) << s;
+  }
+  std::string puzzle() const { return "--puzzle " + (dir_ / "puzzle").string(); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, SceneCheckReportsEveryProblemValid) {
+  const auto r = run("scene check");
+  EXPECT_EQ(r.status, 0) << r.out;
+  for (const char* p : {"change ", "flip ", "dhook ", "change_obstacle "}) EXPECT_NE(r.out.find(p), std::string::npos) << p;
+  EXPECT_EQ(r.out.find("INVALID"), std::string::npos);
+  EXPECT_NE(r.out.find("plate_with_holes"), std::string::npos);
+}
+
+TEST_F(Cli, StartInCollisionIsExitTwoWithFileAndField) {
+  replaceIn("problems.yaml", "start: {p: [-0.05, 0.0, 0.095]", "start: {p: [-0.05, 0.0, 0.0]");
+  const auto r = run("scene check " + puzzle());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("problems.yaml: field 'problems[0].start'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("INVALID (card)"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, BadInputIsExitTwo) {
+  replaceIn("scene.yaml", "metric_length: 0.05", "metric_length: [0.05");
+  EXPECT_EQ(run("scene check " + puzzle()).status, 2);
+  EXPECT_EQ(run("scene check --puzzle /nonexistent").status, 2);
+  EXPECT_EQ(run("no-such-command").status, 2);
+  EXPECT_EQ(run("plan object --problem change --store /nonexistent.db").status, 2);
+  EXPECT_EQ(run("bench ompl --planner NoSuchPlanner --time 1 --runs 1").status, 2);
+}
+
+TEST_F(Cli, SceneExportWritesObjFiles) {
+  const auto r = run("scene export -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "out")) n += e.path().extension() == ".obj";
+  EXPECT_EQ(n, 9);  // the scene, and each of 4 problems at start and goal
+  std::ifstream in(dir_ / "out" / "change_obstacle_start.obj");
+  std::string s{std::istreambuf_iterator<char>(in), {}};
+  for (const char* o : {"o card", "o ridge", "o stand", "o block", "o ring"}) EXPECT_NE(s.find(o), std::string::npos) << o;
+}
+
+TEST_F(Cli, BuildThenPlanObjectAsJson) {
+  const std::string store = (dir_ / "rc.db").string();
+  ASSERT_EQ(run("roadmap build --store " + store).status, 0);
+  const auto r = run("plan object --store " + store + " --problem dhook --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "solved");
+  ASSERT_GE(j["path"].size(), 2u);
+  EXPECT_EQ(j["path"][0]["p"].size(), 3u);
+  EXPECT_EQ(j["path"][0]["q"].size(), 4u);
+  EXPECT_GT(j["length"].get<double>(), 0.0);
+  for (const char* t : {"load", "connect", "search", "validate", "shortcut", "query"}) EXPECT_TRUE(j["timings"].contains(t)) << t;
+  // Running the build again grows the same store: nothing new to add.
+  const auto again = run("roadmap build --store " + store);
+  EXPECT_EQ(again.status, 0);
+  const auto info = nlohmann::json::parse(run("roadmap info --json --store " + store).out);
+  EXPECT_EQ(info["metadata"]["scene_name"], "ring_card");
+}
+
+TEST_F(Cli, LearnPersistsCostsOnlyWhenAsked) {
+  const std::string store = (dir_ / "rc.db").string();
+  ASSERT_EQ(run("roadmap build --store " + store).status, 0);
+  auto costSum = [&] {
+    return nlohmann::json::parse(run("roadmap info --json --store " + store).out)["cost"]["max"].get<double>();
+  };
+  ASSERT_EQ(run("plan object --store " + store + " --problem change_obstacle").status, 0);
+  EXPECT_EQ(costSum(), 0.0);  // Table I: nothing kept
+  ASSERT_EQ(run("plan object --store " + store + " --problem change_obstacle --learn").status, 0);
+  EXPECT_GT(costSum(), 0.0);  // Table II: the bumps around the block are kept
+}
+
+TEST_F(Cli, StoreOfAnotherSceneIsRefusedAndKept) {
+  const std::string store = (dir_ / "rc.db").string();
+  ASSERT_EQ(run("roadmap build --store " + store).status, 0);
+  const auto size = fs::file_size(store);
+  replaceIn("scene.yaml", "radius: 0.012}   # hole A", "radius: 0.013}   # hole A");
+  const auto r = run("plan object " + puzzle() + " --store " + store + " --problem change");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("field 'scene_hash'"), std::string::npos) << r.out;
+  EXPECT_EQ(run("roadmap build " + puzzle() + " --store " + store).status, 2);
+  EXPECT_EQ(fs::file_size(store), size);
+  EXPECT_EQ(run("plan object --store " + store + " --problem change").status, 0);
+}
+
+/// Starts a long roadmap build in a child process.
+pid_t startBuild(const std::string& store) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", 1);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execl(REGRIP_BINARY, REGRIP_BINARY, "roadmap", "build", "--no-queries", "--random", "100000", "--sampler", "uniform",
+          "--planner-checks", "20000", "--store", store.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+int vertexCountWhenReady(const std::string& store, int at_least) {
+  for (int i = 0; i < 300; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    try {
+      if (!fs::exists(store)) continue;
+      const int n = regrip::roadmap::RoadmapStore::openForReading(store).loadGraph(regrip::Metric(1)).vertexCount();
+      if (n >= at_least) return n;
+    } catch (const std::exception&) {
+    }
+  }
+  return -1;
+}
+
+TEST_F(Cli, KilledBuildLeavesTheLastCommittedRoadmap) {
+  const std::string store = (dir_ / "grow.db").string();
+  const pid_t pid = startBuild(store);
+  ASSERT_GE(vertexCountWhenReady(store, 10), 10);
+  kill(pid, SIGKILL);  // mid-growth, no chance to clean up
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFSIGNALED(st));
+  const auto g = regrip::roadmap::RoadmapStore::openForReading(store).loadGraph(regrip::Metric(0.05));
+  EXPECT_GE(g.vertexCount(), 10);
+  for (const auto& e : g.edges()) EXPECT_LT(std::max(e.a, e.b), g.vertexCount());
+  // And it grows on from there.
+  EXPECT_EQ(run("roadmap build --store " + store).status, 0);
+}
+
+TEST_F(Cli, InterruptedBuildStopsCleanly) {
+  const std::string store = (dir_ / "grow.db").string();
+  const pid_t pid = startBuild(store);
+  ASSERT_GE(vertexCountWhenReady(store, 4), 4);
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 130);
+  EXPECT_GE(regrip::roadmap::RoadmapStore::openForReading(store).loadGraph(regrip::Metric(0.05)).vertexCount(), 4);
+}
+
+}  // namespace

@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "regrip/core/error.hpp"
+#include "regrip/core/rng.hpp"
+#include "regrip/roadmap/store.hpp"
+
+namespace regrip::roadmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Store : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    file_ = fs::temp_directory_path() /
+            (std::string("regrip_store_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".db");
+    fs::remove(file_);
+  }
+  void TearDown() override { fs::remove(file_); }
+  static Graph randomGraph(int n, std::uint64_t seed) {
+    Graph g(Metric(0.05));
+    Rng rng(seed);
+    for (int i = 0; i < n; ++i)
+      g.addVertex(rng.configuration(Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2)), rng.uniform01());
+    for (int i = 1; i < n; ++i) g.addEdge(i, rng.uniformInt(0, i - 1));
+    return g;
+  }
+  void sql(const std::string& statement) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file_.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, statement.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  fs::path file_;
+};
+
+TEST_F(Store, RoundTripIsExact) {
+  const Graph g = randomGraph(200, 4);
+  {
+    auto s = RoadmapStore::open(file_, "hash-a", true);
+    s.saveGraph(g, {{"seed", "4"}});
+  }
+  auto s = RoadmapStore::open(file_, "hash-a", false);
+  const Graph back = s.loadGraph(Metric(0.05));
+  ASSERT_EQ(back.vertexCount(), g.vertexCount());
+  ASSERT_EQ(back.edgeCount(), g.edgeCount());
+  for (int v = 0; v < g.vertexCount(); ++v) {
+    EXPECT_EQ(back.vertex(v).p, g.vertex(v).p);  // bit for bit
+    EXPECT_EQ(back.vertex(v).q.coeffs(), g.vertex(v).q.coeffs());
+    EXPECT_EQ(back.cost(v), g.cost(v));
+  }
+  for (int e = 0; e < g.edgeCount(); ++e) {
+    EXPECT_EQ(back.edge(e).a, g.edge(e).a);
+    EXPECT_EQ(back.edge(e).b, g.edge(e).b);
+    EXPECT_EQ(back.edge(e).length, g.edge(e).length);
+  }
+  EXPECT_EQ(s.metadata("seed"), "4");
+  EXPECT_EQ(s.metadata("format_version"), std::to_string(RoadmapStore::kFormatVersion));
+}
+
+TEST_F(Store, GrowsIncrementallyAndSavesCosts) {
+  Graph g = randomGraph(50, 1);
+  auto s = RoadmapStore::open(file_, "h", true);
+  s.saveGraph(g);
+  const auto v = g.addVertex(Configuration::identity());
+  g.addEdge(v, 0);
+  g.setCost(3, 7.5);
+  s.saveGraph(g);
+  Graph back = s.loadGraph(Metric(0.05));
+  EXPECT_EQ(back.vertexCount(), 51);
+  EXPECT_EQ(back.cost(3), 7.5);
+  std::vector<double> costs(51, 0.25);
+  s.saveCosts(costs);
+  EXPECT_EQ(s.loadGraph(Metric(0.05)).cost(50), 0.25);
+  EXPECT_THROW(s.saveGraph(randomGraph(10, 2)), std::logic_error);  // stores only grow
+  EXPECT_EQ(s.loadGraph(Metric(0.05)).vertexCount(), 51);           // and the failed save changed nothing
+}
+
+TEST_F(Store, ZonesAndStaleVertices) {
+  Graph g = randomGraph(5, 3);
+  auto s = RoadmapStore::open(file_, "h", true);
+  s.saveGraph(g);
+  EXPECT_EQ(s.verticesNeedingZones().size(), 5u);
+  s.replaceZones({{0, 0, 1, 0.02}, {1, 1, 3, 0.0}}, {}, "grasps-1");
+  EXPECT_TRUE(s.verticesNeedingZones().empty());
+  EXPECT_EQ(s.loadZones().size(), 2u);
+  EXPECT_EQ(s.metadata("grasp_set_hash"), "grasps-1");
+  g.addEdge(2, 4);  // a new edge: the zones of 2 and 4 are stale, no others
+  s.saveGraph(g);
+  EXPECT_EQ(s.verticesNeedingZones(), (std::vector<VertexId>{2, 4}));
+  s.replaceZones({{2, 0, 0, 0.01}}, {2, 4}, "grasps-1");
+  EXPECT_TRUE(s.verticesNeedingZones().empty());
+  EXPECT_EQ(s.loadZones().size(), 3u);
+}
+
+TEST_F(Store, RefusesAnotherScene) {
+  { RoadmapStore::open(file_, "scene-1", true).saveGraph(randomGraph(3, 1)); }
+  try {
+    RoadmapStore::open(file_, "scene-2", false);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "scene_hash");
+    EXPECT_NE(std::string(e.what()).find(file_.string()), std::string::npos);
+  }
+  EXPECT_EQ(RoadmapStore::open(file_, "scene-1", false).loadGraph(Metric(1)).vertexCount(), 3);  // nothing lost
+}
+
+TEST_F(Store, RefusesAnotherFormatVersion) {
+  { RoadmapStore::open(file_, "s", true).saveGraph(randomGraph(3, 1)); }
+  sql("UPDATE meta SET value = '99' WHERE key = 'format_version'");
+  try {
+    RoadmapStore::open(file_, "s", false);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "format_version");
+    EXPECT_NE(std::string(e.what()).find("version 99"), std::string::npos);
+  }
+}
+
+TEST_F(Store, RefusesFilesThatAreNotStores) {
+  { std::ofstream(file_) << "hello, not a database\n"; }
+  EXPECT_THROW(RoadmapStore::openForReading(file_), InputError);
+  fs::remove(file_);
+  sql("CREATE TABLE x(a)");
+  EXPECT_THROW(RoadmapStore::openForReading(file_), InputError);
+  fs::remove(file_);
+  EXPECT_THROW(RoadmapStore::open(file_, "s", false), InputError);  // missing, and not created
+  EXPECT_FALSE(fs::exists(file_));
+}
+
+}  // namespace
+}  // namespace regrip::roadmap
