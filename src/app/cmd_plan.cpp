@@ -22,21 +22,20 @@ nlohmann::json pathToJson(const std::vector<Configuration>& path) {
   return j;
 }
 
-ObjectQueryResult runObjectQuery(const scene::Puzzle& pz, const scene::Problem& problem, roadmap::Graph& graph,
+ObjectQueryResult runObjectQuery(const ProblemWorlds& worlds, const scene::Problem& problem, roadmap::Graph& graph,
                                  const object_planning::LazyPlannerParams& params, bool shortcut) {
   const auto t0 = Clock::now();
-  const auto world = pz.worldFor(problem);
-  const object_planning::WorldOracle oracle(world);
+  const object_planning::WorldOracle roadmapOracle(worlds.obstacles), queryOracle(worlds.full);
   const object_planning::LazyPlanner planner(params);
   ObjectQueryResult r;
-  r.plan = planner.plan(graph, oracle, problem.start, problem.goal);
+  r.plan = planner.plan(graph, roadmapOracle, queryOracle, problem.start, problem.goal);
   r.path = r.plan.path;
   if (r.plan.solved() && shortcut) {
     const auto t = Clock::now();
-    r.path = object_planning::shortcutPath(world, r.path);
+    r.path = object_planning::shortcutPath(worlds.full, r.path);
     r.shortcut_s = since(t);
   }
-  r.length = object_planning::pathLength(world.metric(), r.path);
+  r.length = object_planning::pathLength(worlds.full.metric(), r.path);
   r.total_s = since(t0);
   return r;
 }
@@ -58,11 +57,14 @@ int planObject(const PlanObjectOptions& o) {
   auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
   roadmap::Graph graph = store.loadGraph(pz.scene.world().metric());
   const double load_s = since(t0);
+  auto t = Clock::now();
+  const ProblemWorlds worlds(pz, problem);
+  const double setup_s = since(t);
   roadmap::seedOmpl(o.seed);
-  const auto r = runObjectQuery(pz, problem, graph, o.params, o.shortcut);
+  const auto r = runObjectQuery(worlds, problem, graph, o.params, o.shortcut);
   if (o.learn) store.saveCosts(graph.costs());  // paper Table II: costs persist across runs
   const auto& s = r.plan.stats;
-  const nlohmann::json timings{{"load", load_s},         {"connect", s.connect_s}, {"search", s.search_s},
+  const nlohmann::json timings{{"load", load_s},           {"setup", setup_s},      {"connect", s.connect_s}, {"search", s.search_s},
                                {"validate", s.validate_s}, {"shortcut", r.shortcut_s}, {"query", r.total_s}};
   if (o.json) {
     nlohmann::json j{{"status", object_planning::toString(r.plan.status)},
@@ -81,8 +83,8 @@ int planObject(const PlanObjectOptions& o) {
   } else {
     std::printf("problem %s on %s (%d vertices, %d edges): %s\n", problem.name.c_str(), o.store.c_str(),
                 graph.vertexCount(), graph.edgeCount(), object_planning::toString(r.plan.status));
-    std::printf("  stages [s]: load %.4f  connect %.4f  search %.4f  validate %.4f  shortcut %.4f  (query %.4f)\n",
-                load_s, s.connect_s, s.search_s, s.validate_s, r.shortcut_s, r.total_s);
+    std::printf("  stages [s]: load %.4f  setup %.4f | connect %.4f  search %.4f  validate %.4f  shortcut %.4f  (query %.4f)\n",
+                load_s, setup_s, s.connect_s, s.search_s, s.validate_s, r.shortcut_s, r.total_s);
     std::printf("  candidates %d, vertices checked %d (invalid %d), edges checked %d (invalid %d)\n", s.candidates,
                 s.vertices_checked, s.invalid_vertices, s.edges_checked, s.invalid_edges);
     if (r.plan.solved())

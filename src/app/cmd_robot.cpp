@@ -1,7 +1,397 @@
-// Placeholder until the robot layer lands: grasps check, zones build | info, bench ik.
+// regrip grasps check | zones build | zones info | bench ik (paper section III-B).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "regrip/core/error.hpp"
+#include "regrip/grasps/feasibility.hpp"
+#include "regrip/grasps/setup.hpp"
+#include "regrip/grasps/zones.hpp"
+#include "regrip/robot/ik.hpp"
+#include "regrip/roadmap/store.hpp"
+#include "regrip/scene/scene.hpp"
 
 namespace regrip::app {
-void addRobotCommands(CLI::App&) {}
-void addRobotBenchCommands(CLI::App&) {}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+std::string fileText(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// What zones depend on besides the roadmap: the grasp set, the robot (URDF, groups)
+// and where it stands. A change in any of them recomputes every vertex.
+std::string zoneInputsHash(const grasps::PuzzleRobot& pr) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&h](const std::string& s) {
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ULL;
+    }
+  };
+  mix(pr.grasps.hash());
+  mix(fileText(pr.file));
+  mix(fileText(pr.model->urdfFile()));
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// ---- grasps check -------------------------------------------------------------------
+
+struct GraspsCheckOptions {
+  std::string puzzle;
+  bool json = false;
+  std::uint64_t seed = 1;
+};
+
+int graspsCheck(const GraspsCheckOptions& o) {
+  const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
+  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+  const auto& model = *pr.model;
+  {
+    // The robot at home must be clear of the scene, or nothing else means anything.
+    const grasps::GraspChecker checker(pr.model, pr.X_WR, pz.scene.world(), pr.grasps);
+    grasps::GraspWorkspace ws(checker);
+    robot::updateKinematics(model, pr.X_WR, ws.robot);
+    const auto c = checker.collision().check(ws.robot);
+    if (!c.free)
+      throw InputError(pr.file.string(), "base_pose", "the robot at home collides: " + c.str());
+  }
+  nlohmann::json report = nlohmann::json::array();
+  if (!o.json)
+    std::printf("puzzle %s: robot '%s' (%zu links, %d joints, %zu arms), %zu grasps in %s\n", pz.dir.string().c_str(),
+                model.name().c_str(), model.links().size(), model.variableCount(), model.arms().size(),
+                pr.grasps.grasps.size(), pr.grasps.file.string().c_str());
+  int ungraspable = 0;
+  for (const auto& problem : pz.problems.problems) {
+    const grasps::GraspChecker checker(pr.model, pr.X_WR, pz.worldFor(problem), pr.grasps);
+    grasps::GraspWorkspace ws(checker);
+    if (!o.json) std::printf("problem %s\n", problem.name.c_str());
+    nlohmann::json jp{{"problem", problem.name}};
+    for (const char* which : {"start", "goal"}) {
+      const Configuration& X = std::string(which) == "start" ? problem.start : problem.goal;
+      int any = 0;
+      nlohmann::json jw = nlohmann::json::object();
+      for (int a = 0; a < int(model.arms().size()); ++a) {
+        std::vector<std::string> ok;
+        std::map<std::string, int> why;
+        const auto list = pr.grasps.forArm(model.arm(a).name);
+        for (int g : list) {
+          Rng rng(grasps::zoneSeed(o.seed, 0, a, g));
+          const auto f = grasps::checkAtPose(checker, ws, a, g, X, rng);
+          if (f.feasible)
+            ok.push_back(pr.grasps.grasps[g].id);
+          else
+            ++why[f.reason == grasps::Stop::kCollision ? "collision " + f.hit.str() : grasps::toString(f.reason)];
+        }
+        any += int(ok.size());
+        jw[model.arm(a).name] = {{"feasible", ok}, {"infeasible", why}};
+        if (!o.json) {
+          std::printf("  %-5s %-6s %2zu/%zu feasible:", which, model.arm(a).name.c_str(), ok.size(), list.size());
+          for (const auto& id : ok) std::printf(" %s", id.c_str());
+          std::printf("\n");
+          for (const auto& [reason, n] : why) std::printf("               %2d infeasible: %s\n", n, reason.c_str());
+        }
+      }
+      if (any == 0) {
+        ++ungraspable;
+        if (!o.json) std::printf("  %-5s NO ARM CAN GRASP THE OBJECT HERE\n", which);
+      }
+      jp[which] = jw;
+    }
+    report.push_back(jp);
+  }
+  if (o.json) std::cout << report.dump(2) << "\n";
+  if (ungraspable) {
+    std::fprintf(stderr, "regrip: %d problem start/goal configurations cannot be grasped by any arm\n", ungraspable);
+    return 1;
+  }
+  return 0;
+}
+
+// ---- zones build | info ---------------------------------------------------------------
+
+struct ZonesBuildOptions {
+  std::string puzzle, store;
+  int threads = 0;
+  bool all = false;
+  std::uint64_t seed = 1;
+};
+
+void progressBar(std::size_t done, std::size_t total, double seconds) {
+  const int width = 30;
+  const int filled = total ? int(width * done / total) : width;
+  std::fprintf(stderr, "\rzones [%s%s] %zu/%zu vertices, %.0f s", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, total, seconds);
+  std::fflush(stderr);
+}
+
+int zonesBuild(const ZonesBuildOptions& o) {
+  if (o.threads < 0) throw InputError("", "--threads", "must be >= 0");
+  const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
+  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+  auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
+  const roadmap::Graph graph = store.loadGraph(Metric(pz.scene.metric_length));
+  const std::string hash = zoneInputsHash(pr);
+  // Zones are computed in the scene alone (paper III-B: offline, after roadmap
+  // construction); problem obstacles are the online planner's business.
+  const grasps::GraspChecker checker(pr.model, pr.X_WR, pz.scene.world(), pr.grasps);
+  std::vector<roadmap::VertexId> vertices;  // empty: all
+  const bool all = o.all || store.metadata("grasp_set_hash") != hash;
+  if (!all) {
+    vertices = store.verticesNeedingZones();
+    if (vertices.empty()) {
+      std::printf("zones of %s are up to date (%d vertices)\n", o.store.c_str(), graph.vertexCount());
+      return 0;
+    }
+  }
+  const std::size_t n = all ? std::size_t(graph.vertexCount()) : vertices.size();
+  std::fprintf(stderr, "computing zones for %zu of %d vertices, %zu arms, %zu grasps (%s)\n", n, graph.vertexCount(),
+               pr.model->arms().size(), pr.grasps.grasps.size(),
+               all ? "all vertices: no zones yet, or the grasp set / robot changed" : "vertices whose edges changed");
+  if (n == 0) {
+    store.replaceZones({}, {}, hash);
+    return 0;
+  }
+  InterruptGuard guard;
+  grasps::ZoneParams params;
+  params.threads = o.threads;
+  params.seed = o.seed;
+  const auto t0 = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const grasps::ZoneResult r = grasps::computeZones(
+      checker, graph, vertices, params, [&](std::size_t d, std::size_t t) { progressBar(d, t, elapsed()); },
+      &InterruptGuard::flag());
+  std::fprintf(stderr, "\n");
+  if (r.cancelled || InterruptGuard::interrupted()) {
+    std::fprintf(stderr, "interrupted after %zu of %zu vertices: nothing stored, %s keeps its previous zones\n",
+                 r.vertices_done, n, o.store.c_str());
+    return 130;
+  }
+  store.replaceZones(r.records, vertices, hash);
+  std::size_t feasible = 0;
+  for (const auto& z : r.records) feasible += z.length > 0;
+  std::printf("zones %s: %zu vertices, %zu (vertex, arm, grasp) records, %zu with a non-zero zone, %.1f s on %d threads\n",
+              o.store.c_str(), n, r.records.size(), feasible, elapsed(),
+              o.threads > 0 ? o.threads : int(std::thread::hardware_concurrency()));
+  return 0;
+}
+
+void zonesInfo(const std::string& file, const std::string& puzzle, bool json) {
+  auto store = roadmap::RoadmapStore::openForReading(file);
+  const auto zones = store.loadZones();
+  // Arm and grasp names from the puzzle's robot, when it loads.
+  std::vector<std::string> arm_names;
+  try {
+    const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(puzzle));
+    const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+    for (const auto& a : pr.model->arms()) arm_names.push_back(a.name);
+  } catch (const InputError&) {
+  }
+  const std::vector<double> edges{0.0, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1};
+  std::map<int, std::vector<double>> by_arm;
+  std::set<int> vertices;
+  for (const auto& z : zones) {
+    by_arm[z.arm].push_back(z.length);
+    vertices.insert(z.vertex);
+  }
+  nlohmann::json out{{"store", file}, {"records", zones.size()}, {"vertices", vertices.size()},
+                     {"grasp_set_hash", store.metadata("grasp_set_hash")}, {"arms", nlohmann::json::array()}};
+  if (!json)
+    std::printf("zones in %s: %zu records over %zu vertices (inputs hash %s)\n", file.c_str(), zones.size(),
+                vertices.size(), store.metadata("grasp_set_hash", "none").c_str());
+  for (const auto& [arm, lengths] : by_arm) {
+    const std::string name = arm < int(arm_names.size()) ? arm_names[arm] : "arm " + std::to_string(arm);
+    std::vector<int> hist(edges.size() + 1, 0);
+    std::vector<double> nonzero;
+    for (double l : lengths) {
+      if (l <= 0) {
+        ++hist[0];
+        continue;
+      }
+      nonzero.push_back(l);
+      std::size_t b = 1;
+      while (b < edges.size() && l > edges[b]) ++b;
+      ++hist[b];
+    }
+    nlohmann::json h = nlohmann::json::array();
+    for (std::size_t b = 0; b < hist.size(); ++b) {
+      const std::string label = b == 0                  ? "0"
+                                : b == edges.size()     ? "> " + std::to_string(edges.back())
+                                                        : "(" + std::to_string(edges[b - 1]) + ", " + std::to_string(edges[b]) + "]";
+      h.push_back({{"range", label}, {"count", hist[b]}});
+    }
+    out["arms"].push_back({{"arm", name},
+                           {"pairs", lengths.size()},
+                           {"feasible", nonzero.size()},
+                           {"median_nonzero", quantile(nonzero, 0.5)},
+                           {"max", nonzero.empty() ? 0.0 : *std::max_element(nonzero.begin(), nonzero.end())},
+                           {"histogram", h}});
+    if (!json) {
+      std::printf("arm %s: %zu (vertex, grasp) pairs, %zu with a non-zero zone (median %.4f, max %.4f)\n", name.c_str(),
+                  lengths.size(), nonzero.size(), quantile(nonzero, 0.5),
+                  nonzero.empty() ? 0.0 : *std::max_element(nonzero.begin(), nonzero.end()));
+      for (std::size_t b = 0; b < hist.size(); ++b) {
+        const std::string label = b == 0 ? "           0" : b == edges.size() ? "      > 0.1" : "";
+        if (b == 0 || b == edges.size())
+          std::printf("  %-18s %6d\n", label.c_str(), hist[b]);
+        else
+          std::printf("  (%.3f, %.3f]     %6d\n", edges[b - 1], edges[b], hist[b]);
+      }
+    }
+  }
+  if (json) std::cout << out.dump(2) << "\n";
+}
+
+// ---- bench ik ---------------------------------------------------------------------------
+
+struct BenchIkOptions {
+  std::string puzzle, arm = "left";
+  int poses = 10000;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+nlohmann::json summary(const std::vector<double>& us, int ok, long iterations) {
+  const double n = double(us.size());
+  return {{"success_rate", n > 0 ? ok / n : 0.0},
+          {"median_us", quantile(us, 0.5)},
+          {"p95_us", quantile(us, 0.95)},
+          {"mean_iterations", n > 0 ? double(iterations) / n : 0.0}};
+}
+
+void benchIk(const BenchIkOptions& o) {
+  if (o.poses < 1) throw InputError("", "--poses", "must be at least 1");
+  const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
+  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+  const int a = pr.model->armIndex(o.arm);
+  if (a < 0) throw InputError("", "--arm", "robot '" + pr.model->name() + "' has no arm '" + o.arm + "'");
+  const auto& chain = pr.model->arm(a).chain;
+  const robot::IkParams P;
+  Rng rng(o.seed);
+  // Cold: targets are FK of uniform random joint vectors within the limits (so every
+  // target is reachable); every solve starts from the middle of the joint ranges.
+  std::vector<double> cold_us;
+  int cold_ok = 0;
+  long cold_it = 0;
+  for (int i = 0; i < o.poses; ++i) {
+    const robot::ArmVector q = chain.random(rng);
+    const Configuration X = chain.pose(q);
+    const auto t0 = Clock::now();
+    const auto r = robot::solveIk(chain, X, chain.middle(), rng, P);
+    cold_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    cold_ok += r.solved();
+    cold_it += r.iterations;
+  }
+  // Tracking: random walks in joint space (steps of up to 0.02 rad a joint, about
+  // 1 cm at the tool; a new walk every 100 steps); each target is FK of the next
+  // state, each solve seeded by the previous solution. Success: solved without a jump.
+  std::vector<double> track_us;
+  int track_ok = 0;
+  long track_it = 0;
+  robot::ArmVector q = chain.random(rng), prev = q;
+  for (int i = 0; i < o.poses; ++i) {
+    if (i % 100 == 0) prev = q = chain.random(rng);
+    robot::ArmVector dq;
+    for (int k = 0; k < robot::kMaxArmDof; ++k) dq[k] = rng.uniform(-0.02, 0.02);
+    q = chain.clamp(q + dq);
+    const Configuration X = chain.pose(q);
+    const auto t0 = Clock::now();
+    const auto r = robot::trackIk(chain, X, prev, P);
+    track_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    track_ok += r.solved();
+    track_it += r.iterations;
+    prev = r.solved() ? r.q : q;
+  }
+  const nlohmann::json out{{"robot", pr.model->name()},
+                           {"arm", o.arm},
+                           {"poses", o.poses},
+                           {"seed", o.seed},
+                           {"cold", summary(cold_us, cold_ok, cold_it)},
+                           {"tracking", summary(track_us, track_ok, track_it)}};
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  std::printf("IK on %s arm '%s', %d random reachable poses (seed %llu), tolerances %g m / %g rad\n",
+              pr.model->name().c_str(), o.arm.c_str(), o.poses, static_cast<unsigned long long>(o.seed),
+              P.position_tolerance, P.orientation_tolerance);
+  std::printf("%-9s %12s %11s %9s %16s\n", "mode", "success [%]", "median [us]", "p95 [us]", "iterations/solve");
+  for (const char* m : {"cold", "tracking"})
+    std::printf("%-9s %12.3f %11.2f %9.2f %16.1f\n", m, 100 * out[m]["success_rate"].get<double>(),
+                out[m]["median_us"].get<double>(), out[m]["p95_us"].get<double>(), out[m]["mean_iterations"].get<double>());
+}
+
+}  // namespace
+
+void addRobotCommands(CLI::App& app) {
+  auto* gr = app.add_subcommand("grasps", "grasp sets (paper section III-B)");
+  gr->require_subcommand(1);
+  static GraspsCheckOptions gc;
+  auto* check = gr->add_subcommand(
+      "check", "per problem: which grasps are feasible for which arm at the start and at the goal");
+  addPuzzleOption(*check, gc.puzzle);
+  check->add_flag("--json", gc.json, "print the report as JSON");
+  check->add_option("--seed", gc.seed, "seed of the IK restarts")->capture_default_str();
+  check->callback([] {
+    const int rc = graspsCheck(gc);
+    if (rc != 0) std::exit(rc);
+  });
+
+  auto* zn = app.add_subcommand("zones", "grasp zones z(x, g) on the roadmap (paper section III-B)");
+  zn->require_subcommand(1);
+  static ZonesBuildOptions zb;
+  auto* build = zn->add_subcommand(
+      "build", "compute the zones of every roadmap vertex whose edges changed (all of them for a new grasp set or robot)");
+  addPuzzleOption(*build, zb.puzzle);
+  build->add_option("--store", zb.store, "roadmap store (SQLite file, from `regrip roadmap build`)")->required();
+  build->add_option("--threads", zb.threads, "worker threads (0: all cores)")->capture_default_str();
+  build->add_flag("--all", zb.all, "recompute every vertex");
+  build->add_option("--seed", zb.seed, "base seed of the per-(vertex, arm, grasp) IK restarts")->capture_default_str();
+  build->callback([] {
+    const int rc = zonesBuild(zb);
+    if (rc != 0) std::exit(rc);
+  });
+  static std::string info_store, info_puzzle;
+  static bool info_json = false;
+  auto* info = zn->add_subcommand("info", "per arm: feasible (vertex, grasp) pairs and a histogram of zone lengths");
+  info->add_option("--store", info_store, "roadmap store")->required();
+  addPuzzleOption(*info, info_puzzle);
+  info->add_flag("--json", info_json, "print as JSON");
+  info->callback([] { zonesInfo(info_store, info_puzzle, info_json); });
+}
+
+void addRobotBenchCommands(CLI::App& bench) {
+  static BenchIkOptions o;
+  auto* ik = bench.add_subcommand("ik", "IK success rate and time per solve, cold and tracking, on random reachable poses");
+  addPuzzleOption(*ik, o.puzzle);
+  ik->add_option("--poses", o.poses, "number of poses (each mode)")->capture_default_str();
+  ik->add_option("--arm", o.arm, "arm name")->capture_default_str();
+  ik->add_option("--seed", o.seed, "seed of the pose generator and the restarts")->capture_default_str();
+  ik->add_flag("--json", o.json, "print one JSON object: success_rate, median_us, p95_us for cold and tracking");
+  ik->callback([] { benchIk(o); });
+}
+
 }  // namespace regrip::app

@@ -17,9 +17,16 @@ struct ObjectQueryResult {
   double shortcut_s = 0, total_s = 0;
 };
 
-/// Plans `problem` on `graph` in the problem's environment (costs in `graph` are
-/// bumped in place).
-ObjectQueryResult runObjectQuery(const scene::Puzzle& pz, const scene::Problem& problem, roadmap::Graph& graph,
+/// The collision worlds of one problem, built once (BVHs are not free to build):
+/// the full environment for new edges, the obstacles alone for roadmap edges.
+struct ProblemWorlds {
+  collision::CollisionWorld full, obstacles;
+  ProblemWorlds(const scene::Puzzle& pz, const scene::Problem& problem)
+      : full(pz.worldFor(problem)), obstacles(pz.scene.obstacleWorld(problem.obstacles)) {}
+};
+
+/// Plans start -> goal on `graph` (costs in `graph` are bumped in place).
+ObjectQueryResult runObjectQuery(const ProblemWorlds& worlds, const scene::Problem& problem, roadmap::Graph& graph,
                                  const object_planning::LazyPlannerParams& params, bool shortcut);
 
 nlohmann::json pathToJson(const std::vector<Configuration>& path);

@@ -27,6 +27,7 @@ void LazyPlannerParams::validate() const {
     if (!(v > 0) || !std::isfinite(v)) throw InputError("", f, "must be a positive number");
   };
   if (connect_k < 1) throw InputError("", "connect_k", "must be at least 1");
+  if (connect_enough < 1) throw InputError("", "connect_enough", "must be at least 1");
   pos(connect_radius, "connect_radius");
   pos(bump_radius, "bump_radius");
   if (!(cost_weight >= 0) || !std::isfinite(cost_weight)) throw InputError("", "cost_weight", "must be >= 0");
@@ -71,35 +72,37 @@ void LazyPlanner::bump(roadmap::Graph& graph, const Configuration& y, double sig
   }
 }
 
-ObjectPlan LazyPlanner::plan(roadmap::Graph& graph, const ValidityOracle& oracle, const Configuration& start,
-                             const Configuration& goal) const {
+ObjectPlan LazyPlanner::plan(roadmap::Graph& graph, const ValidityOracle& oracle, const ValidityOracle& query_oracle,
+                             const Configuration& start, const Configuration& goal) const {
   ObjectPlan out;
   const Metric& m = graph.metric();
   const int n = graph.vertexCount();
   const VertexId S = n, G = n + 1;  // the query's own vertices
   auto t = Clock::now();
 
-  // Join start and goal to their nearest vertices by valid straight edges (in the
-  // current environment: checked now, not lazily, as they are few and new).
+  // Join start and goal to their nearest vertices by straight edges checked now,
+  // against the full environment (they are new; a failure here is the fixed
+  // object's doing, so it teaches no costs). Nearest first; an endpoint that is a
+  // roadmap vertex uses it; joining stops after `connect_enough` valid edges.
   roadmap::SearchGraph sg{graph, {start, goal}, {}};
   auto join = [&](VertexId self, const Configuration& X) {
     int joined = 0;
     for (VertexId v : graph.nearestK(X, params_.connect_k)) {
       const double d = m(X, graph.vertex(v));
-      if (d > params_.connect_radius) break;
+      if (d > params_.connect_radius || joined >= params_.connect_enough) break;
       ++out.stats.edges_checked;
-      if (oracle.motionValid(X, graph.vertex(v))) {
+      if (d < 1e-12 ? query_oracle.stateValid(X) : query_oracle.motionValid(X, graph.vertex(v))) {
         sg.extra_edges.push_back({self, v, d});
         ++joined;
+        if (d < 1e-12) break;
       }
     }
-    return joined;
   };
   join(S, start);
   join(G, goal);
   if (m(start, goal) <= params_.connect_radius) {
     ++out.stats.edges_checked;
-    if (oracle.motionValid(start, goal)) sg.extra_edges.push_back({S, G, m(start, goal)});
+    if (query_oracle.motionValid(start, goal)) sg.extra_edges.push_back({S, G, m(start, goal)});
   }
   out.stats.connect_s = since(t);
   auto touches = [&](VertexId v) {
@@ -154,16 +157,16 @@ ObjectPlan LazyPlanner::plan(roadmap::Graph& graph, const ValidityOracle& oracle
     if (ok)
       for (std::size_t k = 0; k < cand.edges.size(); ++k) {
         const int e = cand.edges[k];
-        if (e < 0 || eflag[e] != kUnknown) continue;  // query edges were checked when made
+        if (e < 0 || eflag[e] != kUnknown) continue;  // the query's edges were checked when made
         ++out.stats.edges_checked;
-        const auto& E = graph.edge(e);
-        if (oracle.motionValid(graph.vertex(E.a), graph.vertex(E.b))) {
+        const Configuration& A = graph.vertex(graph.edge(e).a);
+        const Configuration& B = graph.vertex(graph.edge(e).b);
+        if (oracle.motionValid(A, B)) {
           eflag[e] = kValid;
         } else {
           eflag[e] = kInvalid;
           ++out.stats.invalid_edges;
           ++out.stats.bumps;
-          const Configuration &A = graph.vertex(E.a), &B = graph.vertex(E.b);
           bump(graph, interpolate(A, B, oracle.firstInvalidFraction(A, B)), +1.0);
           ok = false;
           break;  // re-plan at once: the rest of this candidate may never be needed

@@ -134,6 +134,14 @@ collision::CollisionWorld Scene::world(const std::vector<SceneObject>& extra) co
   return w;
 }
 
+collision::CollisionWorld Scene::obstacleWorld(const std::vector<SceneObject>& obstacles) const {
+  collision::CollisionWorld w(Metric(metric_length), motion_resolution);
+  w.setMovable(movable.name, movable.shape);
+  for (const auto& o : obstacles) w.addFixed(o.name, o.shape, o.pose, true);
+  w.setWorkspace(workspace_min, workspace_max);
+  return w;
+}
+
 std::string Scene::geometryHash() const {
   Hasher h;
   h.num(metric_length);

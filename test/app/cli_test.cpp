@@ -106,7 +106,7 @@ TEST_F(Cli, BuildThenPlanObjectAsJson) {
   EXPECT_EQ(j["path"][0]["p"].size(), 3u);
   EXPECT_EQ(j["path"][0]["q"].size(), 4u);
   EXPECT_GT(j["length"].get<double>(), 0.0);
-  for (const char* t : {"load", "connect", "search", "validate", "shortcut", "query"}) EXPECT_TRUE(j["timings"].contains(t)) << t;
+  for (const char* t : {"load", "setup", "connect", "search", "validate", "shortcut", "query"}) EXPECT_TRUE(j["timings"].contains(t)) << t;
   // Running the build again grows the same store: nothing new to add.
   const auto again = run("roadmap build --store " + store);
   EXPECT_EQ(again.status, 0);

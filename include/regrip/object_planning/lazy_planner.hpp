@@ -51,6 +51,7 @@ class WorldOracle : public ValidityOracle {
 
 struct LazyPlannerParams {
   int connect_k = 10;              ///< nearest vertices tried when joining start / goal
+  int connect_enough = 3;          ///< ... stopping after this many valid edges
   double connect_radius = 0.15;    ///< ... within this distance [metric units]
   double cost_weight = 1.0;        ///< weight of vertex costs against lengths
   double bump_height = 0.05;       ///< q of the cost bump [metric units of path length]
@@ -86,10 +87,19 @@ class LazyPlanner {
  public:
   explicit LazyPlanner(LazyPlannerParams params = {});
 
-  /// Plans start -> goal on `graph`, checking with `oracle`. Bumps and unbumps the
-  /// graph's vertex costs (persist them yourself if you want learning across runs).
+  /// Plans start -> goal on `graph`, checking everything with `oracle`. Bumps and
+  /// unbumps the graph's vertex costs (persist them yourself for learning).
   ObjectPlan plan(roadmap::Graph& graph, const ValidityOracle& oracle, const Configuration& start,
-                  const Configuration& goal) const;
+                  const Configuration& goal) const {
+    return plan(graph, oracle, oracle, start, goal);
+  }
+  /// The same, with roadmap vertices and edges checked by `roadmap_oracle` and the
+  /// query's own edges (start and goal joined to the roadmap) by `query_oracle`.
+  /// A roadmap grown against the scene's fixed objects (the store's scene hash
+  /// guarantees which) needs only the problem's extra obstacles checked:
+  /// Scene::obstacleWorld.
+  ObjectPlan plan(roadmap::Graph& graph, const ValidityOracle& roadmap_oracle, const ValidityOracle& query_oracle,
+                  const Configuration& start, const Configuration& goal) const;
 
   /// c_b(x, y) added to every vertex x (sign -1: the unbump, floored at 0).
   void bump(roadmap::Graph& graph, const Configuration& y, double sign = +1.0) const;

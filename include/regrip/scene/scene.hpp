@@ -39,6 +39,9 @@ struct Scene {
   collision::CollisionWorld world() const;
   /// The world with extra obstacles added (a problem's, for instance).
   collision::CollisionWorld world(const std::vector<SceneObject>& extra) const;
+  /// Only the given obstacles (and the workspace bounds): what can invalidate a
+  /// roadmap that was validated against this scene's fixed objects when built.
+  collision::CollisionWorld obstacleWorld(const std::vector<SceneObject>& obstacles) const;
   /// A hash of everything that decides validity: shapes, poses, L, resolution,
   /// workspace. A roadmap built for one scene is refused by another.
   std::string geometryHash() const;

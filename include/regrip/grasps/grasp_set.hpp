@@ -1,0 +1,56 @@
+#pragma once
+// Grasp sets (paper section III-B: "a grasp defines a rigid body transformation
+// which relates the pose of the movable object to the pose of the gripper ... and
+// the values for the gripper joint coordinates"). The YAML format (docs/robot.md)
+// names its fields after MoveIt's moveit_msgs/Grasp where they fit: id, grasp_pose,
+// grasp_posture, pre_grasp_posture, pre_grasp_approach, post_grasp_retreat,
+// grasp_quality.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "regrip/core/configuration.hpp"
+#include "regrip/robot/model.hpp"
+
+namespace regrip::grasps {
+
+/// moveit_msgs/GripperTranslation: a straight motion of the tool before grasping or
+/// after releasing.
+struct GripperTranslation {
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< unit, in the tool frame
+  double desired_distance = 0;                           ///< [m]
+  double min_distance = 0;                               ///< [m]
+};
+
+struct Grasp {
+  std::string id;
+  std::vector<std::string> arms;  ///< arm names it is for; empty: every arm
+  Configuration grasp_pose;       ///< X_OT: the tool frame in the object's frame
+  double opening = 0;             ///< grasp_posture: finger opening on the object [m]
+  double pre_grasp_opening = 0;   ///< pre_grasp_posture: finger opening while approaching [m]
+  GripperTranslation pre_grasp_approach, post_grasp_retreat;
+  double quality = 1.0;           ///< grasp_quality, for reports only
+
+  bool forArm(const std::string& arm) const;
+};
+
+struct GraspSet {
+  std::filesystem::path file;
+  std::string object;  ///< name of the object the set is for (the scene's movable object)
+  std::vector<Grasp> grasps;
+
+  /// Indices of the grasps for `arm`, in file order.
+  std::vector<int> forArm(const std::string& arm) const;
+  /// Hash of everything that decides feasibility (poses, openings, arms): zones
+  /// computed for one set are recomputed for another.
+  std::string hash() const;
+};
+
+/// @throws InputError naming the file and the field on malformed input.
+GraspSet loadGraspSet(const std::filesystem::path& file);
+
+/// Checks the set against a robot: arm names exist, openings fit the grippers.
+/// @throws InputError naming the grasp file and the field.
+void validateGraspSet(const GraspSet& set, const robot::RobotModel& model);
+
+}  // namespace regrip::grasps

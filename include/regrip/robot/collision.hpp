@@ -1,0 +1,71 @@
+#pragma once
+// Robot collision (paper section III-B: "the arm should not collide with
+// obstacles"; shared/DESIGN.md: fixed object, obstacles, the other arm, the object
+// except at the grasp contact). Checks the robot, posed in a Workspace, against
+//   - itself: every link pair not on the model's allowed-collision list,
+//   - the environment: the fixed bodies of a collision::CollisionWorld (fixed
+//     object, stand, obstacles), at their poses in the world,
+//   - the held object (the world's movable body) at a given pose, except the
+//     touch links of the arm that holds it.
+// A bounding-sphere test per pair skips FCL's narrow phase for pairs far apart.
+// Immutable; check() is const and thread-safe (each thread its own Workspace).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "regrip/collision/world.hpp"
+#include "regrip/robot/model.hpp"
+#include "regrip/robot/workspace.hpp"
+
+namespace regrip::robot {
+
+struct [[nodiscard]] CollisionReport {
+  bool free = true;
+  std::string a, b;  ///< the colliding pair: a robot link, and a link or body name
+  std::string str() const { return free ? "free" : a + " with " + b; }
+};
+
+class RobotCollisionChecker {
+ public:
+  /// The environment is `world`'s fixed bodies; the held object is its movable body.
+  RobotCollisionChecker(std::shared_ptr<const RobotModel> model, const collision::CollisionWorld& world);
+
+  const RobotModel& model() const { return *model_; }
+  const std::shared_ptr<const RobotModel>& modelPtr() const { return model_; }
+
+  /// @param ws           the robot after updateKinematics
+  /// @param X_WO         pose of the held object, or nullptr when the object is not checked
+  /// @param holding_arm  arm whose touch links may touch the object (-1: none)
+  /// @param moving_arm   when >= 0, only pairs that this arm's joints can change
+  ///                     are checked, plus every link against the object (which
+  ///                     moves with the grasp): the rest was checked before.
+  CollisionReport check(const Workspace& ws, const Configuration* X_WO = nullptr, int holding_arm = -1,
+                        int moving_arm = -1) const;
+
+  /// The robot's links against the environment only (no self, no object).
+  CollisionReport checkEnvironment(const Workspace& ws) const;
+
+ private:
+  struct Body {
+    std::string name;
+    const fcl::CollisionGeometry<double>* geom;
+    Frame X_WB;
+    Eigen::Vector3d center;  ///< bounding sphere centre (world for fixed bodies, object frame for the object)
+    double radius;
+  };
+  bool linkHits(const Workspace& ws, int link, const Body& body, const Frame& X_WB, const Eigen::Vector3d& c_W) const;
+
+  std::shared_ptr<const RobotModel> model_;
+  std::shared_ptr<const collision::CollisionShape> object_shape_;  // keeps the held object's FCL geometry alive
+  std::vector<std::shared_ptr<const collision::CollisionShape>> env_shapes_;
+  std::vector<Body> env_;
+  std::optional<Body> object_;
+  std::vector<int> collision_links_;                 // links with geometry
+  std::vector<std::vector<char>> arm_moves_link_;  // [arm][link]
+};
+
+/// True when link `a` and link `b` of the workspace's robot overlap (narrow phase only).
+bool linksCollide(const RobotModel& model, const Workspace& ws, int a, int b);
+
+}  // namespace regrip::robot

@@ -1,0 +1,187 @@
+#include "regrip/grasps/feasibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "regrip/core/error.hpp"
+#include "regrip/core/interpolation.hpp"
+
+namespace regrip::grasps {
+
+using robot::ArmVector;
+
+void FeasibilityParams::validate() const {
+  ik.validate();
+  REGRIP_CHECK(collision_free_attempts > 0, "collision_free_attempts must be positive");
+}
+
+const char* toString(Stop s) {
+  switch (s) {
+    case Stop::kEndOfPath: return "end of path";
+    case Stop::kLimit: return "limit";
+    case Stop::kNoIk: return "no IK";
+    case Stop::kCollision: return "collision";
+    case Stop::kIkJump: return "IK jump";
+  }
+  return "?";
+}
+
+GraspChecker::GraspChecker(std::shared_ptr<const robot::RobotModel> model, const Configuration& X_WR,
+                           const collision::CollisionWorld& world, GraspSet grasps, FeasibilityParams params)
+    : model_(std::move(model)),
+      X_WR_(X_WR),
+      collision_(model_, world),
+      grasps_(std::move(grasps)),
+      params_(params),
+      metric_(world.metric()),
+      resolution_(world.resolution()) {
+  params_.validate();
+  home_ = model_->defaultVariables();
+  const Eigen::VectorXd& q0 = home_;
+  for (const auto& arm : model_->arms()) {
+    // Arm bases are rigidly attached to the root (checked when the model loads).
+    X_BW_.push_back((X_WR_ * model_->linkPose(q0, arm.base_link)).inverse());
+    std::vector<char> f(grasps_.grasps.size());
+    for (std::size_t g = 0; g < f.size(); ++g) f[g] = grasps_.grasps[g].forArm(arm.name);
+    for_arm_.push_back(std::move(f));
+  }
+}
+
+bool GraspChecker::graspForArm(int arm, int grasp) const { return for_arm_.at(arm).at(grasp) != 0; }
+
+Configuration GraspChecker::toolTarget(int arm, int grasp, const Configuration& X_WO) const {
+  return X_BW_[arm] * X_WO * grasps_.grasps[grasp].grasp_pose;
+}
+
+PoseFeasibility checkAtPose(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
+                            const Configuration& X_WO, Rng& rng) {
+  REGRIP_CHECK(checker.graspForArm(arm, grasp), "grasp is not for this arm");
+  const auto& model = checker.model();
+  const auto& chain = model.arm(arm).chain;
+  const Configuration target = checker.toolTarget(arm, grasp, X_WO);
+  PoseFeasibility out;
+  ws.robot.q = checker.homeVariables();  // the other arms wait at home
+  robot::setGripperOpening(model, arm, checker.grasps().grasps[grasp].opening, ws.robot);
+  // The first cold solve starts at the arm's home (natural postures first); each
+  // later one from its own random restarts. A redundant arm reaches the same tool
+  // pose in many ways, some of them collision-free.
+  ArmVector seed = model.arm(arm).home;
+  for (int attempt = 0; attempt < checker.params().collision_free_attempts; ++attempt) {
+    const robot::IkResult ik = robot::solveIk(chain, target, seed, rng, checker.params().ik);
+    seed = chain.random(rng);
+    if (!ik.solved()) continue;  // a later attempt may still find one (another budget)
+    robot::setArm(model, arm, ik.q, ws.robot);
+    robot::updateKinematics(model, checker.robotPose(), ws.robot);
+    const robot::CollisionReport c = checker.collision().check(ws.robot, &X_WO, arm);
+    if (c.free) {
+      out.feasible = true;
+      out.q = ik.q;
+      return out;
+    }
+    out.reason = Stop::kCollision;
+    out.hit = c;
+  }
+  return out;
+}
+
+double pathLength(const Metric& metric, const std::vector<Configuration>& path) {
+  double L = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) L += metric(path[i - 1], path[i]);
+  return L;
+}
+
+Configuration pointAlong(const Metric& metric, const std::vector<Configuration>& path, double s) {
+  REGRIP_CHECK(!path.empty(), "empty path");
+  if (s <= 0) return path.front();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double d = metric(path[i - 1], path[i]);
+    if (s <= d) return d > 0 ? interpolate(path[i - 1], path[i], s / d) : path[i];
+    s -= d;
+  }
+  return path.back();
+}
+
+PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
+                           const std::vector<Configuration>& path, double start, const ArmVector& q_start, Rng& rng,
+                           double max_distance) {
+  REGRIP_CHECK(path.size() >= 1, "empty path");
+  REGRIP_CHECK(checker.graspForArm(arm, grasp), "grasp is not for this arm");
+  const auto& model = checker.model();
+  const auto& chain = model.arm(arm).chain;
+  const Metric& metric = checker.metric();
+  PathFeasibility out;
+  out.q = q_start;
+  if (max_distance <= 0) {
+    out.stop = Stop::kLimit;
+    return out;
+  }
+  ws.robot.q = checker.homeVariables();
+  robot::setGripperOpening(model, arm, checker.grasps().grasps[grasp].opening, ws.robot);
+  double travelled = 0;  // from the start point
+  double s0 = 0;         // path distance at the start of segment i
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double seg = metric(path[i - 1], path[i]);
+    const double seg_end = s0 + seg;
+    if (seg_end <= start) {
+      s0 = seg_end;
+      continue;
+    }
+    // The part of this segment after the start point, in equal steps of at most
+    // the resolution (core/interpolation.hpp: distance along a segment is linear in t).
+    const double t0 = seg > 0 ? std::max(0.0, (start - s0) / seg) : 1.0;
+    const Configuration a = t0 > 0 ? interpolate(path[i - 1], path[i], t0) : path[i - 1];
+    const double len = seg * (1.0 - t0);
+    const int n = stepsFor(metric, a, path[i], checker.resolution());
+    for (int k = 1; k <= n; ++k) {
+      const double d = travelled + len * k / n;
+      const bool at_limit = d >= max_distance;
+      const Configuration X_WO =
+          at_limit ? pointAlong(metric, path, start + max_distance) : (k == n ? path[i] : interpolate(a, path[i], double(k) / n));
+      const double here = at_limit ? max_distance : d;
+      ++out.states;
+      const robot::IkResult ik = robot::trackIk(chain, checker.toolTarget(arm, grasp, X_WO), out.q, checker.params().ik);
+      if (!ik.solved()) {
+        // Tell a jump from no solution at all with a cold solve (paper III-B: the
+        // IK solutions should not jump discontinuously).
+        const auto cold = robot::solveIk(chain, checker.toolTarget(arm, grasp, X_WO), out.q, rng, checker.params().ik);
+        out.stop = cold.solved() ? Stop::kIkJump : Stop::kNoIk;
+        out.distance = travelled + len * (k - 1) / n;
+        return out;
+      }
+      robot::setArm(model, arm, ik.q, ws.robot);
+      robot::updateKinematics(model, checker.robotPose(), ws.robot);
+      const robot::CollisionReport c = checker.collision().check(ws.robot, &X_WO, arm, arm);
+      if (!c.free) {
+        out.stop = Stop::kCollision;
+        out.hit = c;
+        out.distance = travelled + len * (k - 1) / n;
+        return out;
+      }
+      out.q = ik.q;
+      if (at_limit) {
+        out.stop = Stop::kLimit;
+        out.distance = here;
+        return out;
+      }
+    }
+    travelled += len;
+    s0 = seg_end;
+  }
+  out.stop = Stop::kEndOfPath;
+  out.distance = travelled;
+  return out;
+}
+
+PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
+                           const std::vector<Configuration>& path, double start, Rng& rng, double max_distance) {
+  const PoseFeasibility at = checkAtPose(checker, ws, arm, grasp, pointAlong(checker.metric(), path, start), rng);
+  if (!at.feasible) {
+    PathFeasibility out;
+    out.stop = at.reason;
+    out.hit = at.hit;
+    return out;
+  }
+  return followPath(checker, ws, arm, grasp, path, start, at.q, rng, max_distance);
+}
+
+}  // namespace regrip::grasps

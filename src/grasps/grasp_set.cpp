@@ -1,0 +1,126 @@
+#include "regrip/grasps/grasp_set.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "../scene/detail/yaml_reader.hpp"
+#include "regrip/core/error.hpp"
+
+namespace regrip::grasps {
+
+namespace {
+
+using scene::detail::Reader;
+constexpr const char* kGraspsFormat = "regrip-grasps/1";
+
+GripperTranslation readTranslation(const Reader& r) {
+  r.onlyKeys({"direction", "desired_distance", "min_distance"});
+  GripperTranslation t;
+  t.direction = r["direction"].vec3();
+  if (!(t.direction.norm() > 1e-9)) r["direction"].fail("must be non-zero");
+  t.direction.normalize();
+  t.desired_distance = r["desired_distance"].number();
+  t.min_distance = r.numberOr("min_distance", 0.0);
+  if (t.min_distance < 0 || t.desired_distance < t.min_distance)
+    r["desired_distance"].fail("need 0 <= min_distance <= desired_distance");
+  return t;
+}
+
+double readOpening(const Reader& r) {
+  r.onlyKeys({"opening"});
+  const double o = r["opening"].number();
+  if (o < 0) r["opening"].fail("must be >= 0");
+  return o;
+}
+
+// FNV-1a, 64 bit: stable across platforms and runs.
+std::uint64_t fnv(const std::string& s, std::uint64_t h = 1469598103934665603ULL) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+}  // namespace
+
+bool Grasp::forArm(const std::string& arm) const {
+  return arms.empty() || std::find(arms.begin(), arms.end(), arm) != arms.end();
+}
+
+std::vector<int> GraspSet::forArm(const std::string& arm) const {
+  std::vector<int> r;
+  for (std::size_t i = 0; i < grasps.size(); ++i)
+    if (grasps[i].forArm(arm)) r.push_back(int(i));
+  return r;
+}
+
+std::string GraspSet::hash() const {
+  std::string text = object + "\n";
+  char buf[512];
+  for (const auto& g : grasps) {
+    const auto& X = g.grasp_pose;
+    std::snprintf(buf, sizeof buf, "%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g", g.id.c_str(), X.p.x(),
+                  X.p.y(), X.p.z(), X.q.w(), X.q.x(), X.q.y(), X.q.z(), g.opening, g.pre_grasp_opening);
+    text += buf;
+    for (const auto& a : g.arms) text += " " + a;
+    text += "\n";
+  }
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv(text)));
+  return buf;
+}
+
+GraspSet loadGraspSet(const std::filesystem::path& file) {
+  const Reader top = Reader::loadFile(file.string());
+  top.onlyKeys({"format", "object", "grasps"});
+  const std::string f = top["format"].string();
+  if (f != kGraspsFormat) top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGraspsFormat + "')");
+  GraspSet set;
+  set.file = file;
+  set.object = top["object"].string();
+  const Reader list = top["grasps"];
+  if (list.size() == 0) list.fail("at least one grasp is needed");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Reader r = list[i];
+    r.onlyKeys({"id", "arms", "grasp_pose", "grasp_posture", "pre_grasp_posture", "pre_grasp_approach",
+                "post_grasp_retreat", "grasp_quality"});
+    Grasp g;
+    g.id = r["id"].string();
+    if (!ids.insert(g.id).second) r["id"].fail("duplicate grasp id '" + g.id + "'");
+    if (r.has("arms")) {
+      const Reader a = r["arms"];
+      for (std::size_t k = 0; k < a.size(); ++k) g.arms.push_back(a[k].string());
+    }
+    g.grasp_pose = r["grasp_pose"].pose();
+    g.opening = readOpening(r["grasp_posture"]);
+    g.pre_grasp_opening = r.has("pre_grasp_posture") ? readOpening(r["pre_grasp_posture"]) : g.opening;
+    if (g.pre_grasp_opening < g.opening) r["pre_grasp_posture"].fail("opening must be >= grasp_posture's opening");
+    if (r.has("pre_grasp_approach")) g.pre_grasp_approach = readTranslation(r["pre_grasp_approach"]);
+    if (r.has("post_grasp_retreat")) g.post_grasp_retreat = readTranslation(r["post_grasp_retreat"]);
+    g.quality = r.numberOr("grasp_quality", 1.0);
+    set.grasps.push_back(std::move(g));
+  }
+  return set;
+}
+
+void validateGraspSet(const GraspSet& set, const robot::RobotModel& model) {
+  const std::string file = set.file.string();
+  for (std::size_t i = 0; i < set.grasps.size(); ++i) {
+    const Grasp& g = set.grasps[i];
+    const std::string field = "grasps[" + std::to_string(i) + "]";
+    for (std::size_t k = 0; k < g.arms.size(); ++k)
+      if (model.armIndex(g.arms[k]) < 0)
+        throw InputError(file, field + ".arms[" + std::to_string(k) + "]",
+                         "robot '" + model.name() + "' has no arm '" + g.arms[k] + "'");
+    for (const auto& arm : model.arms()) {
+      if (!g.forArm(arm.name) || arm.gripper_variable < 0) continue;
+      if (g.pre_grasp_opening > arm.max_opening + 1e-12)
+        throw InputError(file, field + ".pre_grasp_posture.opening",
+                         "wider than arm '" + arm.name + "''s gripper opens (" + std::to_string(arm.max_opening) + " m)");
+    }
+  }
+}
+
+}  // namespace regrip::grasps

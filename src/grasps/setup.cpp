@@ -1,0 +1,55 @@
+#include "regrip/grasps/setup.hpp"
+
+#include <cstdlib>
+
+#include "../scene/detail/yaml_reader.hpp"
+#include "regrip/core/error.hpp"
+
+namespace regrip::grasps {
+
+namespace fs = std::filesystem;
+using scene::detail::Reader;
+
+namespace {
+constexpr const char* kRobotFormat = "regrip-robot/1";
+}
+
+fs::path bundledRobotsDir() {
+  if (const char* d = std::getenv("REGRIP_DATA_DIR")) return fs::path(d) / "robots";
+  return fs::path(REGRIP_DATA_DIR) / "robots";
+}
+
+PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle) {
+  PuzzleRobot pr;
+  pr.file = puzzle.dir / "robot.yaml";
+  const Reader top = Reader::loadFile(pr.file.string());
+  top.onlyKeys({"format", "robot", "urdf", "groups", "package_path", "base_pose"});
+  const std::string f = top["format"].string();
+  if (f != kRobotFormat) top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
+  const std::string name = top["robot"].string();
+  if (!puzzle.scene.robot.empty() && puzzle.scene.robot != name)
+    top["robot"].fail("names robot '" + name + "' but " + puzzle.scene.file.string() + " is for robot '" +
+                      puzzle.scene.robot + "'");
+  // Paths are relative to robot.yaml's directory; without them the bundled robot
+  // directory data/robots/<robot>/ holds <robot>.urdf and groups.yaml.
+  const fs::path dir = puzzle.dir;
+  const fs::path urdf = top.has("urdf") ? dir / top["urdf"].string() : bundledRobotsDir() / name / (name + ".urdf");
+  const fs::path groups = top.has("groups") ? dir / top["groups"].string() : bundledRobotsDir() / name / "groups.yaml";
+  robot::LoadOptions opts;
+  if (top.has("package_path")) {
+    const Reader pp = top["package_path"];
+    for (std::size_t i = 0; i < pp.size(); ++i) opts.package_path.push_back(dir / pp[i].string());
+  }
+  pr.model = robot::RobotModel::load(urdf, groups, opts);
+  if (pr.model->name() != name)
+    top["robot"].fail("names robot '" + name + "' but " + urdf.string() + " is robot '" + pr.model->name() + "'");
+  pr.X_WR = top["base_pose"].pose();
+  pr.grasps = loadGraspSet(puzzle.dir / "grasps.yaml");
+  if (pr.grasps.object != puzzle.scene.movable.name)
+    throw InputError(pr.grasps.file.string(), "object",
+                     "is '" + pr.grasps.object + "' but the scene's movable object is '" + puzzle.scene.movable.name + "'");
+  validateGraspSet(pr.grasps, *pr.model);
+  return pr;
+}
+
+}  // namespace regrip::grasps

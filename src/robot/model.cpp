@@ -1,0 +1,530 @@
+// Loading a RobotModel: URDF through urdfdom, the groups file through the scene
+// layer's strict YAML reader, and the derivation of the allowed-collision list
+// (docs/robot.md, "Allowed collisions").
+#include "regrip/robot/model.hpp"
+
+#include <console_bridge/console.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "../scene/detail/yaml_reader.hpp"
+#include "detail/primitive_mesh.hpp"
+#include "regrip/core/error.hpp"
+#include "regrip/geometry/mesh_io.hpp"
+#include "regrip/geometry/shapes.hpp"
+#include "regrip/robot/collision.hpp"
+#include "regrip/robot/workspace.hpp"
+
+namespace regrip::robot {
+
+namespace fs = std::filesystem;
+using scene::detail::Reader;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr const char* kGroupsFormat = "regrip-groups/1";
+
+// urdfdom reports parse errors through console_bridge. While parsing we collect
+// them, so the InputError can say what urdfdom said instead of printing to stderr.
+// (Loading is not meant to run concurrently; the handler is process-global.)
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+  }
+  std::string messages;
+};
+
+Configuration toConfiguration(const urdf::Pose& P) {
+  double x, y, z, w;
+  P.rotation.getQuaternion(x, y, z, w);
+  return {Eigen::Vector3d(P.position.x, P.position.y, P.position.z), Eigen::Quaterniond(w, x, y, z).normalized()};
+}
+
+std::shared_ptr<const fcl::CollisionGeometry<double>> bvhOf(const geometry::Mesh& m) {
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> pts(m.vertices.begin(), m.vertices.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(m.triangles.size());
+  for (const auto& t : m.triangles) tris.emplace_back(t[0], t[1], t[2]);
+  bvh->beginModel(int(tris.size()), int(pts.size()));
+  bvh->addSubModel(pts, tris);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+}  // namespace
+
+/// Builds a RobotModel step by step; a friend of RobotModel.
+class ModelBuilder {
+ public:
+  ModelBuilder(const fs::path& urdf, const LoadOptions& options) : file_(urdf.string()), options_(options) {
+    m_.reset(new RobotModel());
+    m_->urdf_file_ = urdf;
+  }
+
+  std::shared_ptr<const RobotModel> build(const fs::path& groups) {
+    parseUrdf();
+    if (!groups.empty()) readGroups(groups);
+    deriveAllowedCollisions();
+    return std::move(m_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const { throw InputError(file_, field, what); }
+
+  void parseUrdf() {
+    std::ifstream in(file_);
+    if (!in) fail("", "file not found or unreadable");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    CapturingHandler handler;
+    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+    console_bridge::useOutputHandler(&handler);
+    urdf::ModelInterfaceSharedPtr model;
+    try {
+      model = urdf::parseURDF(ss.str());
+    } catch (const std::exception& e) {
+      handler.messages += (handler.messages.empty() ? "" : "; ") + std::string(e.what());
+    }
+    console_bridge::useOutputHandler(previous);
+    if (!model) fail("robot", "not a valid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
+    m_->name_ = model->getName();
+    // Depth-first from the root: every parent link comes before its children, so
+    // one pass over joints in index order is forward kinematics.
+    addLink(model->getRoot());
+    resolveMimics(*model);
+    for (std::size_t j = 0; j < m_->joints_.size(); ++j) m_->joint_order_.push_back(int(j));
+  }
+
+  int addLink(const urdf::LinkConstSharedPtr& ul) {
+    const int index = int(m_->links_.size());
+    m_->links_.push_back({});
+    Link link;
+    link.name = ul->name;
+    const std::string field = "link '" + ul->name + "'.collision";
+    for (const auto& c : ul->collision_array) {
+      if (!c || !c->geometry) continue;
+      link.collision.push_back(primitive(*c, field));
+    }
+    boundLink(link);
+    m_->links_[index] = std::move(link);
+    for (const auto& uj : ul->child_joints) {
+      Joint j = joint(*uj);
+      j.parent = index;
+      m_->joints_.push_back(j);
+      const int ji = int(m_->joints_.size()) - 1;
+      const urdf::LinkConstSharedPtr child = findChild(ul, uj->child_link_name);
+      const int ci = addLink(child);
+      m_->joints_[ji].child = ci;
+      m_->links_[ci].parent_joint = ji;
+    }
+    return index;
+  }
+
+  static urdf::LinkConstSharedPtr findChild(const urdf::LinkConstSharedPtr& parent, const std::string& name) {
+    for (const auto& c : parent->child_links)
+      if (c->name == name) return c;
+    return nullptr;
+  }
+
+  Joint joint(const urdf::Joint& uj) {
+    Joint j;
+    j.name = uj.name;
+    const std::string field = "joint '" + uj.name + "'";
+    j.X_PJ = toConfiguration(uj.parent_to_joint_origin_transform);
+    j.axis = Eigen::Vector3d(uj.axis.x, uj.axis.y, uj.axis.z);
+    switch (uj.type) {
+      case urdf::Joint::FIXED: j.type = JointType::kFixed; break;
+      case urdf::Joint::REVOLUTE: j.type = JointType::kRevolute; break;
+      case urdf::Joint::CONTINUOUS: j.type = JointType::kContinuous; break;
+      case urdf::Joint::PRISMATIC: j.type = JointType::kPrismatic; break;
+      default: fail(field + ".type", "unsupported joint type (regrip supports fixed, revolute, continuous, prismatic)");
+    }
+    if (j.type != JointType::kFixed) {
+      if (!(j.axis.norm() > 1e-9)) fail(field + ".axis", "must be non-zero");
+      j.axis.normalize();
+    }
+    if (j.type == JointType::kContinuous) {
+      j.lower = -kInf;
+      j.upper = kInf;
+    } else if (j.type != JointType::kFixed) {
+      if (!uj.limits) fail(field + ".limit", "missing");
+      j.lower = uj.limits->lower;
+      j.upper = uj.limits->upper;
+      if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper)
+        fail(field + ".limit", "lower must be <= upper, both finite");
+    }
+    if (uj.mimic) {
+      mimic_names_[m_->joints_.size()] = uj.mimic->joint_name;
+      j.mimic_multiplier = uj.mimic->multiplier;
+      j.mimic_offset = uj.mimic->offset;
+    }
+    return j;
+  }
+
+  void resolveMimics(const urdf::ModelInterface&) {
+    for (std::size_t j = 0; j < m_->joints_.size(); ++j)
+      if (m_->joints_[j].type != JointType::kFixed && !mimic_names_.count(j)) {
+        m_->joints_[j].variable = int(m_->variable_joints_.size());
+        m_->variable_joints_.push_back(int(j));
+      }
+    for (const auto& [ji, leader] : mimic_names_) {
+      const int li = m_->jointIndex(leader);
+      const std::string field = "joint '" + m_->joints_[ji].name + "'.mimic";
+      if (li < 0) fail(field, "mimics unknown joint '" + leader + "'");
+      if (m_->joints_[li].variable < 0) fail(field, "mimics '" + leader + "', which is fixed or itself a mimic joint");
+      m_->joints_[ji].mimic = m_->joints_[li].variable;
+    }
+  }
+
+  fs::path resolveMesh(const std::string& uri, const std::string& field) const {
+    const fs::path urdf_dir = fs::path(file_).parent_path();
+    const std::string pkg_prefix = "package://", file_prefix = "file://";
+    if (uri.rfind(pkg_prefix, 0) == 0) {
+      const std::string rest = uri.substr(pkg_prefix.size());
+      const auto slash = rest.find('/');
+      if (slash == std::string::npos) fail(field, "malformed package URI '" + uri + "'");
+      const std::string pkg = rest.substr(0, slash);
+      const fs::path rel = rest.substr(slash + 1);
+      for (const auto& dir : options_.package_path) {
+        if (fs::exists(dir / pkg / rel)) return dir / pkg / rel;
+        if (dir.filename() == pkg && fs::exists(dir / rel)) return dir / rel;
+      }
+      for (fs::path d = fs::absolute(urdf_dir); !d.empty() && d != d.root_path(); d = d.parent_path())
+        if (d.filename() == pkg && fs::exists(d / rel)) return d / rel;
+      std::string searched;
+      for (const auto& dir : options_.package_path) searched += (searched.empty() ? "" : ", ") + dir.string();
+      fail(field, "cannot resolve '" + uri + "': package '" + pkg + "' not found in the package path [" + searched +
+                      "] nor among the URDF's ancestor directories");
+    }
+    if (uri.rfind(file_prefix, 0) == 0) return fs::path(uri.substr(file_prefix.size()));
+    if (uri.find("://") != std::string::npos) fail(field, "unsupported URI scheme in '" + uri + "'");
+    const fs::path p(uri);
+    return p.is_absolute() ? p : urdf_dir / p;
+  }
+
+  CollisionPrimitive primitive(const urdf::Collision& c, const std::string& field) {
+    CollisionPrimitive p;
+    p.X_LG = toConfiguration(c.origin);
+    geometry::Mesh mesh;
+    switch (c.geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+        p.kind = CollisionPrimitive::Kind::kBox;
+        p.box_size = {b.dim.x, b.dim.y, b.dim.z};
+        if ((p.box_size.array() <= 0).any()) fail(field + ".box", "sizes must be positive");
+        p.fcl = std::make_shared<const fcl::Boxd>(p.box_size);
+        mesh = geometry::boxMesh(p.box_size);
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        p.kind = CollisionPrimitive::Kind::kSphere;
+        p.radius = static_cast<const urdf::Sphere&>(*c.geometry).radius;
+        if (!(p.radius > 0)) fail(field + ".sphere", "radius must be positive");
+        p.fcl = std::make_shared<const fcl::Sphered>(p.radius);
+        mesh = detail::sphereMesh(p.radius);
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
+        p.kind = CollisionPrimitive::Kind::kCylinder;
+        p.radius = cy.radius;
+        p.length = cy.length;
+        if (!(p.radius > 0 && p.length > 0)) fail(field + ".cylinder", "radius and length must be positive");
+        p.fcl = std::make_shared<const fcl::Cylinderd>(p.radius, p.length);
+        mesh = detail::cylinderMesh(p.radius, p.length);
+        break;
+      }
+      case urdf::Geometry::MESH: {
+        const auto& um = static_cast<const urdf::Mesh&>(*c.geometry);
+        p.kind = CollisionPrimitive::Kind::kMesh;
+        const fs::path path = resolveMesh(um.filename, field + ".mesh.filename");
+        try {
+          mesh = geometry::loadMesh(path, 1.0);
+        } catch (const InputError& e) {
+          fail(field + ".mesh.filename", e.message() + " (" + path.string() + ")");
+        }
+        for (auto& v : mesh.vertices) v = v.cwiseProduct(Eigen::Vector3d(um.scale.x, um.scale.y, um.scale.z));
+        p.fcl = bvhOf(mesh);
+        break;
+      }
+    }
+    p.mesh = std::make_shared<const geometry::Mesh>(std::move(mesh));
+    return p;
+  }
+
+  // A conservative bounding sphere of all of a link's collision geometry.
+  static void boundLink(Link& link) {
+    if (link.collision.empty()) return;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf), hi = -lo;
+    for (const auto& p : link.collision)
+      for (const auto& v : p.mesh->vertices) {
+        const Eigen::Vector3d w = p.X_LG * v;
+        lo = lo.cwiseMin(w);
+        hi = hi.cwiseMax(w);
+      }
+    link.sphere_center = 0.5 * (lo + hi);
+    double r = 0;
+    for (const auto& p : link.collision) {
+      // Exact extents of the primitives (the picture meshes are inscribed).
+      double extent = 0;
+      switch (p.kind) {
+        case CollisionPrimitive::Kind::kBox: extent = 0.5 * p.box_size.norm(); break;
+        case CollisionPrimitive::Kind::kSphere: extent = p.radius; break;
+        case CollisionPrimitive::Kind::kCylinder: extent = std::hypot(p.radius, 0.5 * p.length); break;
+        case CollisionPrimitive::Kind::kMesh:
+          for (const auto& v : p.mesh->vertices) r = std::max(r, (p.X_LG * v - link.sphere_center).norm());
+          continue;
+      }
+      r = std::max(r, (p.X_LG.p - link.sphere_center).norm() + extent);
+    }
+    link.sphere_radius = r * (1 + 1e-9) + 1e-9;
+  }
+
+  // ---- groups file --------------------------------------------------------------
+
+  void readGroups(const fs::path& groups) {
+    const Reader top = Reader::loadFile(groups.string());
+    top.onlyKeys({"format", "robot", "arms", "allowed_collisions"});
+    const std::string f = top["format"].string();
+    if (f != kGroupsFormat) top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGroupsFormat + "')");
+    if (top.has("robot") && top["robot"].string() != m_->name_)
+      top["robot"].fail("names robot '" + top["robot"].string() + "' but the URDF is robot '" + m_->name_ + "'");
+    const Reader arms = top["arms"];
+    if (arms.size() == 0) arms.fail("at least one arm is needed");
+    for (std::size_t i = 0; i < arms.size(); ++i) readArm(arms[i]);
+    if (top.has("allowed_collisions")) {
+      const Reader acl = top["allowed_collisions"];
+      for (std::size_t i = 0; i < acl.size(); ++i) {
+        const Reader e = acl[i];
+        e.onlyKeys({"links", "reason"});
+        const Reader ls = e["links"];
+        if (ls.size() != 2) ls.fail("expected two link names");
+        const int a = linkOf(ls[0]), b = linkOf(ls[1]);
+        if (a == b) ls.fail("the two links must differ");
+        explicit_allowed_.push_back({std::min(a, b), std::max(a, b), e.stringOr("reason", "groups file")});
+      }
+    }
+  }
+
+  int linkOf(const Reader& r) const {
+    const std::string name = r.string();
+    const int l = m_->linkIndex(name);
+    if (l < 0) r.fail("no link '" + name + "' in " + file_);
+    return l;
+  }
+
+  void readArm(const Reader& r) {
+    r.onlyKeys({"name", "base_link", "tip_link", "gripper", "home"});
+    Arm arm;
+    arm.name = r["name"].string();
+    if (m_->armIndex(arm.name) >= 0) r["name"].fail("duplicate arm name '" + arm.name + "'");
+    arm.base_link = linkOf(r["base_link"]);
+    arm.tip_link = linkOf(r["tip_link"]);
+    // Path tip -> base through parent joints.
+    std::vector<int> path;
+    int l = arm.tip_link;
+    while (l != arm.base_link) {
+      const int j = m_->links_[l].parent_joint;
+      if (j < 0) r["tip_link"].fail("link '" + m_->links_[arm.tip_link].name + "' is not below base_link '" +
+                                    m_->links_[arm.base_link].name + "'");
+      path.push_back(j);
+      l = m_->joints_[j].parent;
+    }
+    std::reverse(path.begin(), path.end());
+    // The chain's base must be rigidly attached to the root, so its pose does not
+    // depend on any other joint (IK targets are expressed in it).
+    for (int b = arm.base_link; m_->links_[b].parent_joint >= 0; b = m_->joints_[m_->links_[b].parent_joint].parent)
+      if (m_->joints_[m_->links_[b].parent_joint].type != JointType::kFixed)
+        r["base_link"].fail("must be rigidly attached to the root link (joint '" +
+                            m_->joints_[m_->links_[b].parent_joint].name + "' moves it)");
+    std::vector<ChainJoint> chain;
+    Frame pending;  // fixed transforms since the last actuated joint
+    for (int j : path) {
+      const Joint& J = m_->joints_[j];
+      pending = pending * Frame(J.X_PJ);
+      if (J.type == JointType::kFixed) continue;
+      if (J.mimic >= 0) r["tip_link"].fail("the chain contains mimic joint '" + J.name + "' (unsupported)");
+      ChainJoint c;
+      c.name = J.name;
+      c.type = J.type == JointType::kPrismatic ? ChainJointType::kPrismatic : ChainJointType::kRevolute;
+      c.X_prev = pending;
+      c.axis = J.axis;
+      c.continuous = J.type == JointType::kContinuous;
+      c.lower = J.lower;
+      c.upper = J.upper;
+      chain.push_back(c);
+      arm.variables.push_back(J.variable);
+      pending = Frame();
+    }
+    if (chain.empty()) r["tip_link"].fail("no actuated joint between base_link and tip_link");
+    if (int(chain.size()) > kMaxArmDof)
+      r["tip_link"].fail("the chain has " + std::to_string(chain.size()) + " actuated joints; at most " +
+                         std::to_string(kMaxArmDof) + " are supported");
+    arm.chain = KinematicChain(std::move(chain), pending);
+    // Links moved by the chain: the subtree below its first actuated joint.
+    int first = -1;
+    for (int j : path)
+      if (m_->joints_[j].type != JointType::kFixed) {
+        first = j;
+        break;
+      }
+    collectSubtree(m_->joints_[first].child, arm.moved_links);
+    if (r.has("gripper")) {
+      const Reader g = r["gripper"];
+      g.onlyKeys({"joint", "joint_per_opening", "touch_links"});
+      const std::string jn = g["joint"].string();
+      const int j = m_->jointIndex(jn);
+      if (j < 0) g["joint"].fail("no joint '" + jn + "' in " + file_);
+      if (m_->joints_[j].variable < 0) g["joint"].fail("joint '" + jn + "' is fixed or a mimic joint");
+      if (std::find(arm.variables.begin(), arm.variables.end(), m_->joints_[j].variable) != arm.variables.end())
+        g["joint"].fail("joint '" + jn + "' belongs to the arm chain");
+      arm.gripper_variable = m_->joints_[j].variable;
+      arm.joint_per_opening = g.has("joint_per_opening") ? g["joint_per_opening"].positive() : 0.5;
+      arm.max_opening = m_->joints_[j].upper / arm.joint_per_opening;
+      if (g.has("touch_links")) {
+        const Reader t = g["touch_links"];
+        for (std::size_t i = 0; i < t.size(); ++i) arm.touch_links.push_back(linkOf(t[i]));
+      }
+    }
+    if (r.has("home")) {
+      const Reader h = r["home"];
+      if (int(h.size()) != arm.chain.dof())
+        h.fail("expected " + std::to_string(arm.chain.dof()) + " joint values (the chain's joints, base to tip)");
+      for (int i = 0; i < arm.chain.dof(); ++i) arm.home[i] = h[std::size_t(i)].number();
+      if (!arm.chain.withinLimits(arm.home)) h.fail("outside the joint limits");
+    } else {
+      arm.home = arm.chain.middle();
+    }
+    m_->arms_.push_back(std::move(arm));
+  }
+
+  void collectSubtree(int link, std::vector<int>& out) const {
+    out.push_back(link);
+    for (std::size_t j = 0; j < m_->joints_.size(); ++j)
+      if (m_->joints_[j].parent == link) collectSubtree(m_->joints_[j].child, out);
+  }
+
+  // ---- allowed collisions (docs/robot.md) ------------------------------------------
+
+  void deriveAllowedCollisions() {
+    const int n = int(m_->links_.size());
+    // Rigid groups: links joined by fixed joints (or by nothing that moves) never
+    // move relative to each other; whatever they overlap by is by design.
+    std::vector<int> group(n);
+    std::iota(group.begin(), group.end(), 0);
+    std::function<int(int)> find = [&](int x) { return group[x] == x ? x : group[x] = find(group[x]); };
+    for (const auto& j : m_->joints_)
+      if (j.type == JointType::kFixed) group[find(j.child)] = find(j.parent);
+    auto allow = [&](int a, int b, const std::string& reason) {
+      if (a == b) return;
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      if (m_->allowed_set_.insert(key).second) m_->allowed_.push_back({key.first, key.second, reason});
+    };
+    std::vector<int> geo;
+    for (int l = 0; l < n; ++l)
+      if (m_->links_[l].hasCollision()) geo.push_back(l);
+    for (int a : geo)
+      for (int b : geo)
+        if (a < b && find(a) == find(b)) allow(a, b, "rigid");
+    // Adjacent: the rigid groups on the two sides of one moving joint touch at the
+    // joint by construction.
+    for (const auto& j : m_->joints_)
+      if (j.type != JointType::kFixed)
+        for (int a : geo)
+          for (int b : geo)
+            if (find(a) == find(j.parent) && find(b) == find(j.child)) allow(a, b, "adjacent");
+    for (const auto& e : explicit_allowed_) allow(e.a, e.b, e.reason);
+    // Always colliding: pairs that overlap in every one of acl_samples random joint
+    // vectors (seeded, so the list is the same on every run) are structural
+    // overlaps, as in MoveIt's setup assistant. Pairs that never collided in the
+    // samples are still checked: sampling cannot prove they never will.
+    std::vector<std::pair<int, int>> candidates;
+    for (int a : geo)
+      for (int b : geo)
+        if (a < b && !m_->allowed_set_.count({a, b})) candidates.push_back({a, b});
+    if (options_.acl_samples > 0 && !candidates.empty()) {
+      std::vector<int> hits(candidates.size(), 0);
+      Rng rng(options_.acl_seed);
+      Workspace ws(*m_);
+      for (int s = 0; s < options_.acl_samples; ++s) {
+        for (int v = 0; v < m_->variableCount(); ++v) {
+          const Joint& J = m_->variableJoint(v);
+          ws.q[v] = J.type == JointType::kContinuous ? rng.uniform(-M_PI, M_PI) : rng.uniform(J.lower, J.upper);
+        }
+        updateKinematics(*m_, Configuration::identity(), ws);
+        for (std::size_t c = 0; c < candidates.size(); ++c)
+          if (hits[c] == s && linksCollide(*m_, ws, candidates[c].first, candidates[c].second)) ++hits[c];
+      }
+      for (std::size_t c = 0; c < candidates.size(); ++c)
+        if (hits[c] == options_.acl_samples) allow(candidates[c].first, candidates[c].second, "always");
+    }
+    for (const auto& [a, b] : candidates)
+      if (!m_->allowed_set_.count({a, b})) m_->self_pairs_.push_back({a, b});
+  }
+
+  std::string file_;
+  LoadOptions options_;
+  std::unique_ptr<RobotModel> m_;
+  std::map<std::size_t, std::string> mimic_names_;
+  std::vector<AllowedCollision> explicit_allowed_;
+};
+
+std::shared_ptr<const RobotModel> RobotModel::load(const fs::path& urdf, const fs::path& groups,
+                                                   const LoadOptions& options) {
+  return ModelBuilder(urdf, options).build(groups);
+}
+
+int RobotModel::linkIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name) return int(i);
+  return -1;
+}
+
+int RobotModel::jointIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == name) return int(i);
+  return -1;
+}
+
+int RobotModel::armIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < arms_.size(); ++i)
+    if (arms_[i].name == name) return int(i);
+  return -1;
+}
+
+bool RobotModel::isAllowed(int a, int b) const { return allowed_set_.count({std::min(a, b), std::max(a, b)}) > 0; }
+
+Eigen::VectorXd RobotModel::defaultVariables() const {
+  Eigen::VectorXd q(variableCount());
+  for (int v = 0; v < variableCount(); ++v) {
+    const Joint& J = variableJoint(v);
+    q[v] = std::min(std::max(0.0, J.lower), J.upper);
+  }
+  for (const auto& arm : arms_)
+    for (std::size_t i = 0; i < arm.variables.size(); ++i) q[arm.variables[i]] = arm.home[int(i)];
+  return q;
+}
+
+Configuration RobotModel::linkPose(const Eigen::VectorXd& q, int link) const {
+  Workspace ws(*this);
+  ws.q = q;
+  updateKinematics(*this, Configuration::identity(), ws);
+  return ws.X_WL.at(link).configuration();
+}
+
+}  // namespace regrip::robot
