@@ -18,8 +18,17 @@ $(BUILD)/CMakeCache.txt:
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
+STORE      ?= $(BUILD)/ring_card.db
+
+# The main job on the bundled puzzle: check it, grow the roadmap once (paper
+# Algorithm 1, from the operator queries), plan `change` at the object level.
 demo: build
 	$(REGRIP) scene check
+	@test -f $(STORE) || $(REGRIP) roadmap build --store $(STORE)
+	$(REGRIP) roadmap info --store $(STORE)
+	$(REGRIP) plan object --store $(STORE) --problem change
+	$(REGRIP) plan object --store $(STORE) --problem change --json > $(BUILD)/change_path.json
+	@echo "object path of 'change' written to $(BUILD)/change_path.json"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -32,7 +41,7 @@ test-asan: deps $(ASAN_BUILD)/CMakeCache.txt
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
 bench: build
-	$(BUILD)/regrip_bench_kernels
+	$(BUILD)/bench/regrip_bench_kernels
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

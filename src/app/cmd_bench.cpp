@@ -1,6 +1,7 @@
 // regrip bench ompl: how hard is the object-only puzzle for OMPL's planners?
 // (paper section IV-B: "several minutes of searching did not provide solutions")
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -8,7 +9,11 @@
 
 #include "app/commands.hpp"
 #include "regrip/core/error.hpp"
+#include "app/object_query.hpp"
+#include "regrip/roadmap/grow.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
+#include "regrip/roadmap/store.hpp"
+#include "regrip/scene/keyframes.hpp"
 #include "regrip/scene/scene.hpp"
 
 namespace regrip::app {
@@ -88,6 +93,105 @@ void benchOmpl(const BenchOmplOptions& o) {
   if (o.json) std::cout << summary.dump(2) << "\n";
 }
 
+struct BenchObjectOptions {
+  std::string puzzle, store;
+  std::vector<std::string> problems{"change", "flip", "dhook", "change_obstacle"};
+  std::vector<std::string> planners{"RRTConnect"};
+  int runs = 200, ompl_runs = 3;
+  double ompl_time_s = 10;
+  std::uint32_t seed = 1;
+  bool json = false;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
+}
+
+void benchObject(const BenchObjectOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  if (o.runs < 1) throw InputError("", "--runs", "must be at least 1");
+  if (o.ompl_runs < 0) throw InputError("", "--ompl-runs", "must be >= 0");
+  const auto dir = puzzleDirOrDefault(o.puzzle);
+  const scene::Puzzle pz = scene::loadPuzzle(dir);
+  roadmap::seedOmpl(o.seed);
+  // The roadmap: from a store, or grown here from the puzzle's operator queries.
+  const auto world = pz.scene.world();
+  roadmap::Graph graph(world.metric());
+  double build_s = 0;
+  std::string source;
+  if (!o.store.empty()) {
+    auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
+    graph = store.loadGraph(world.metric());
+    build_s = std::stod(store.metadata("build_seconds", "0"));
+    source = o.store;
+  } else {
+    const auto t = Clock::now();
+    roadmap::RoadmapGrower grower(world, roadmap::GrowParams{});
+    for (const auto& c : scene::loadQueries(dir / "queries.yaml"))
+      for (std::size_t k = 0; k + 1 < c.frames.size(); ++k) grower.grow(graph, c.frames[k], c.frames[k + 1]);
+    build_s = std::chrono::duration<double>(Clock::now() - t).count();
+    source = "operator queries (queries.yaml), grown in this process";
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  if (!o.json)
+    std::printf("roadmap: %s: %d vertices, %d edges, built in %.2f s\n"
+                "%-16s %6s %7s %11s %11s %9s | %-11s %5s %7s %10s %10s\n",
+                source.c_str(), graph.vertexCount(), graph.edgeCount(), build_s, "problem", "runs", "solved",
+                "median_ms", "p95_ms", "length", "ompl", "runs", "solved", "median_s", "ratio");
+  for (const auto& name : o.problems) {
+    const scene::Problem& problem = pz.problems.get(name);
+    scene::validateProblem(pz, problem);
+    const ProblemWorlds worlds(pz, problem);
+    std::vector<double> ms;
+    int solved = 0;
+    double length = 0;
+    for (int r = 0; r < o.runs; ++r) {
+      roadmap::Graph g = graph;  // fresh costs each run (paper Table I: nothing learned)
+      const auto res = runObjectQuery(worlds, problem, g, object_planning::LazyPlannerParams{}, false);
+      ms.push_back(1e3 * res.total_s);
+      solved += res.plan.solved();
+      length = res.length;
+    }
+    const double ours_s = percentile(ms, 0.5) / 1e3;
+    for (const auto& planner : o.planners) {
+      std::vector<double> times;
+      int ompl_solved = 0;
+      for (int r = 0; r < o.ompl_runs; ++r) {
+        const auto run = roadmap::runOmplPlanner(worlds.full, problem.start, problem.goal, planner, o.ompl_time_s);
+        ompl_solved += run.solved;
+        times.push_back(run.solved ? run.seconds : o.ompl_time_s);
+      }
+      const double ompl_median = median(times);
+      // With unsolved runs counted at the budget, the ratio is a lower bound.
+      const bool bound = ompl_solved * 2 <= o.ompl_runs;
+      nlohmann::json row{{"problem", name},
+                         {"runs", o.runs},
+                         {"solved", solved},
+                         {"median_ms", percentile(ms, 0.5)},
+                         {"p95_ms", percentile(ms, 0.95)},
+                         {"length", length},
+                         {"roadmap_vertices", graph.vertexCount()},
+                         {"roadmap_build_s", build_s},
+                         {"ompl_planner", planner},
+                         {"ompl_runs", o.ompl_runs},
+                         {"ompl_solved", ompl_solved},
+                         {"ompl_median_s", ompl_median},
+                         {"ompl_budget_s", o.ompl_time_s},
+                         {"ratio", o.ompl_runs ? ompl_median / ours_s : 0.0},
+                         {"ratio_is_lower_bound", bound}};
+      rows.push_back(row);
+      if (!o.json)
+        std::printf("%-16s %6d %7d %11.3f %11.3f %9.4f | %-11s %5d %7d %10.2f %9s%.0f\n", name.c_str(), o.runs, solved,
+                    percentile(ms, 0.5), percentile(ms, 0.95), length, planner.c_str(), o.ompl_runs, ompl_solved,
+                    ompl_median, bound ? ">" : "", o.ompl_runs ? ompl_median / ours_s : 0.0);
+      std::fflush(stdout);
+    }
+  }
+  if (o.json) std::cout << rows.dump(2) << "\n";
+}
+
 }  // namespace
 
 void addBenchCommands(CLI::App& app) {
@@ -104,6 +208,18 @@ void addBenchCommands(CLI::App& app) {
   om->add_flag("--json", o.json, "print the summary as JSON: one object per planner and problem");
   om->add_option("--records", o.records, "append one JSON line per run to this file");
   om->callback([] { benchOmpl(o); });
+  static BenchObjectOptions ob;
+  auto* obj = b->add_subcommand("object", "our object-level query on the roadmap beside OMPL planners, same problem and process");
+  addPuzzleOption(*obj, ob.puzzle);
+  obj->add_option("--store", ob.store, "roadmap store (default: grow one from the puzzle's queries.yaml, timed)");
+  obj->add_option("--problem", ob.problems, "problem name(s); default: all four");
+  obj->add_option("--runs", ob.runs, "our queries per problem")->capture_default_str();
+  obj->add_option("--planner", ob.planners, "OMPL planner(s) to compare with")->capture_default_str();
+  obj->add_option("--ompl-time", ob.ompl_time_s, "OMPL budget per run [s]")->capture_default_str();
+  obj->add_option("--ompl-runs", ob.ompl_runs, "OMPL runs per planner and problem")->capture_default_str();
+  obj->add_option("--seed", ob.seed, "seed of OMPL's generator")->capture_default_str();
+  obj->add_flag("--json", ob.json, "print the table as JSON: one object per problem and planner");
+  obj->callback([] { benchObject(ob); });
   addRobotBenchCommands(*b);
 }
 

@@ -91,10 +91,14 @@ int planObject(const PlanObjectOptions& o) {
       std::printf("  path: %zu waypoints, length %.4f (metric units)%s\n", r.path.size(), r.length,
                   o.learn ? "; vertex costs saved" : "");
   }
-  if (!r.plan.solved())
-    throw InputError(pz.problems.file.string(), "problems[" + std::to_string(pz.problems.indexOf(problem.name)) + "].goal",
-                     "problem '" + problem.name + "': goal not reachable on this roadmap (" +
+  if (!r.plan.solved()) {
+    const bool atStart = r.plan.status == object_planning::ObjectPlanStatus::kStartNotConnected;
+    throw InputError(pz.problems.file.string(),
+                     "problems[" + std::to_string(pz.problems.indexOf(problem.name)) + (atStart ? "].start" : "].goal"),
+                     "problem '" + problem.name + "': " +
+                         (atStart ? "start cannot be joined to the roadmap" : "goal not reachable on this roadmap") + " (" +
                          object_planning::toString(r.plan.status) + ")");
+  }
   return 0;
 }
 

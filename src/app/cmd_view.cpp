@@ -1,6 +1,80 @@
-// Placeholder until the viewer lands: regrip view.
+// regrip view: a self-contained HTML page of the scene, a roadmap and an object
+// path (src/app/viewer/, viewer/, docs/viewer.md), and screenshots of it.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+
 #include "app/commands.hpp"
+#include "app/viewer/page_writer.hpp"
+#include "app/viewer/view_data.hpp"
+#include "regrip/core/error.hpp"
 
 namespace regrip::app {
-void addViewCommands(CLI::App&) {}
+
+namespace {
+
+struct ViewOptions {
+  std::string puzzle, store, problem, path, out, png, at = "0";
+  int width = 800, height = 600;
+};
+
+void view(const ViewOptions& o) {
+  if (o.out.empty() && o.png.empty()) throw InputError("", "-o", "give -o OUT.html, --png FILE.png, or both");
+  if (o.at != "start" && o.at != "goal") {
+    char* end = nullptr;
+    const double t = std::strtod(o.at.c_str(), &end);
+    if (o.at.empty() || *end != '\0' || !std::isfinite(t) || t < 0)
+      throw InputError("", "--at", "must be a time >= 0 [s], 'start' or 'goal', not '" + o.at + "'");
+  }
+  viewer::ViewInputs in{scene::loadPuzzle(puzzleDirOrDefault(o.puzzle)), {}, {}, {}};
+  if (!o.path.empty()) in.path = viewer::readObjectPath(o.path);
+  if (!o.problem.empty()) {
+    in.problem = o.problem;
+  } else if (in.path && !in.path->problem.empty()) {
+    in.problem = in.path->problem;  // the path file names the problem it solves
+  }
+  if (in.problem) (void)in.puzzle.problems.get(*in.problem);  // unknown name: InputError now
+  if (!o.store.empty()) in.store = o.store;
+
+  const std::string page = viewer::renderPage(viewer::buildViewData(in));
+  std::filesystem::path html = o.out;
+  if (html.empty()) html = viewer::siblingTempPath(o.png, ".html");  // --png only: a temporary page
+  viewer::writeFileAtomic(html, page);
+  if (!o.out.empty()) std::printf("wrote %s (%zu KiB)\n", html.string().c_str(), page.size() / 1024);
+  if (!o.png.empty()) {
+    viewer::ScreenshotParams sp;
+    sp.width = o.width;
+    sp.height = o.height;
+    sp.at = o.at;
+    try {
+      viewer::screenshot(html, o.png, sp);
+    } catch (...) {
+      if (o.out.empty()) std::filesystem::remove(html);
+      throw;
+    }
+    if (o.out.empty()) std::filesystem::remove(html);
+    std::printf("wrote %s (%dx%d, at %s)\n", o.png.c_str(), sp.width, sp.height, sp.at.c_str());
+  }
+}
+
+}  // namespace
+
+void addViewCommands(CLI::App& app) {
+  static ViewOptions o;
+  auto* v = app.add_subcommand(
+      "view", "write a self-contained HTML page (three.js, no network) of the scene, a roadmap and an object path");
+  addPuzzleOption(*v, o.puzzle);
+  v->add_option("--problem", o.problem,
+                "problem whose start and goal (and obstacles) to show; default: the path file's");
+  v->add_option("--store", o.store, "roadmap store: show its vertices and edges, coloured by vertex cost");
+  v->add_option("--path", o.path, "object path to animate: the JSON of `regrip plan object --json`");
+  v->add_option("-o,--out", o.out, "output HTML file");
+  v->add_option("--png", o.png, "also take a screenshot in headless Chromium into this PNG file");
+  v->add_option("--at", o.at, "time on the timeline for --png [s], or 'start' / 'goal'")->capture_default_str();
+  v->add_option("--width", o.width, "--png width [px]")->capture_default_str()->check(CLI::Range(64, 4096));
+  v->add_option("--height", o.height, "--png height [px]")->capture_default_str()->check(CLI::Range(64, 4096));
+  v->callback([] { view(o); });
+}
+
 }  // namespace regrip::app

@@ -1,0 +1,261 @@
+// Entry point of the page `regrip view` writes. Reads the embedded data, builds one
+// three.js scene from layers, and wires the panel, legend and timeline.
+//
+// Layers (each a module): scene_layer (objects, ghosts), roadmap_layer, path_layer.
+// The later `robot` and `plan` sections of the data (docs/viewer.md) come as two
+// more layers: a robot layer adds link meshes posed by a track's update(t), a plan
+// layer adds a track for both arms and the object and a timeline marker per grasp
+// switch (Timeline.addMarker). Nothing else here needs to change for them.
+//
+// URL hash: #at=<seconds>|start|goal pauses the timeline at that time (--png --at
+// uses it; read at load and on every hash change); without it a path plays.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { readData } from './data.js';
+import { cssGradient } from './colormap.js';
+import { buildScene, buildMovable } from './scene_layer.js';
+import { buildRoadmap } from './roadmap_layer.js';
+import { buildPath } from './path_layer.js';
+import { Timeline } from './timeline.js';
+import { applyPose } from './poses.js';
+
+function parseHash(hash) {
+  const out = {};
+  for (const part of hash.replace(/^#/, '').split('&')) {
+    if (!part) continue;
+    const [k, v = ''] = part.split('=');
+    out[decodeURIComponent(k)] = decodeURIComponent(v);
+  }
+  return out;
+}
+
+function fmt(x, digits = 3) {
+  return Number.isFinite(x) ? x.toFixed(digits) : '–';
+}
+
+function fillPanel(doc, data, rows) {
+  doc.title = `regrip view: ${data.title ?? data.scene?.name ?? ''}`;
+  doc.querySelector('#panel h1').textContent = data.title ?? 'regrip view';
+  const table = doc.getElementById('info');
+  for (const [key, value] of rows) {
+    const tr = doc.createElement('tr');
+    const a = doc.createElement('td');
+    const b = doc.createElement('td');
+    a.textContent = key;
+    b.textContent = value;
+    b.dataset.key = key;
+    tr.append(a, b);
+    table.appendChild(tr);
+  }
+}
+
+function addToggle(doc, label, object3d, onChange) {
+  if (!object3d) return;
+  const l = doc.createElement('label');
+  const box = doc.createElement('input');
+  box.type = 'checkbox';
+  box.checked = true;
+  box.dataset.layer = label;
+  box.addEventListener('change', () => {
+    object3d.visible = box.checked;
+    onChange();
+  });
+  l.append(box, ` ${label}`);
+  doc.getElementById('toggles').appendChild(l);
+}
+
+function fillLegend(doc, range) {
+  const [lo, hi] = range;
+  doc.getElementById('legend').classList.remove('hidden');
+  doc.getElementById('legend-bar').style.background = cssGradient();
+  const ticks = doc.getElementById('legend-ticks');
+  const values = hi > lo ? [lo, (lo + hi) / 2, hi] : [lo];
+  for (const v of values) {
+    const s = doc.createElement('span');
+    s.textContent = Math.abs(v) >= 100 ? v.toFixed(0) : v.toPrecision(3);
+    ticks.appendChild(s);
+  }
+  if (!(hi > lo)) doc.getElementById('legend-title').textContent = 'vertex cost (all equal)';
+}
+
+function start(doc, win) {
+  const t0 = win.performance.now();
+  const data = readData(doc);
+  const container = doc.getElementById('view');
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(win.devicePixelRatio || 1);
+  renderer.setSize(win.innerWidth, win.innerHeight);
+  renderer.setClearColor(0xeef1f5, 1);
+  container.appendChild(renderer.domElement);
+
+  const scene = new THREE.Scene();
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+  sun.position.set(0.4, -1.0, 1.2);
+  scene.add(sun);
+
+  const built = buildScene(data);
+  scene.add(built.group);
+  const bounds = built.bounds.clone();
+
+  let movable = null;
+  if (built.movableGeometry) {
+    movable = buildMovable(built.movableGeometry, data.movable.name);
+    movable.visible = false;
+    scene.add(movable);
+  }
+
+  const roadmap = buildRoadmap(data.roadmap);
+  if (roadmap) scene.add(roadmap.group);
+
+  const path = movable ? buildPath(data.path, movable) : null;
+  if (path) {
+    scene.add(path.group);
+    bounds.union(path.bounds);
+  }
+
+  // Camera: z up, looking at the scene from the front (-y), a little right and above.
+  const camera = new THREE.PerspectiveCamera(40, win.innerWidth / win.innerHeight, 0.001, 50);
+  camera.up.set(0, 0, 1);
+  const centre = bounds.isEmpty() ? new THREE.Vector3() : bounds.getCenter(new THREE.Vector3());
+  const radius = bounds.isEmpty() ? 0.2 : Math.max(0.05, bounds.getSize(new THREE.Vector3()).length() / 2);
+  const distance = (1.15 * radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
+  camera.position.copy(centre).addScaledVector(new THREE.Vector3(0.35, -1.0, 0.45).normalize(), distance);
+  camera.lookAt(centre);
+
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.copy(centre);
+  controls.enableDamping = false;
+  controls.update();
+
+  let dirty = true;
+  const render = () => {
+    renderer.render(scene, camera);
+    dirty = false;
+  };
+  // A ghost where the solid object stands would tint it: hide that ghost meanwhile.
+  const hideCoincidentGhosts = () => {
+    for (const ghost of built.ghosts.children) {
+      const same = movable?.visible && ghost.position.distanceTo(movable.position) < 1e-6 && Math.abs(ghost.quaternion.dot(movable.quaternion)) > 1 - 1e-9;
+      ghost.visible = !same;
+    }
+  };
+  const invalidate = () => {
+    hideCoincidentGhosts();
+    dirty = true;
+  };
+  controls.addEventListener('change', invalidate);
+
+  const timeline = new Timeline(
+    {
+      root: doc.getElementById('timeline'),
+      play: doc.getElementById('play'),
+      slider: doc.getElementById('time'),
+      speed: doc.getElementById('speed'),
+      clock: doc.getElementById('clock'),
+      markers: doc.getElementById('markers'),
+    },
+    invalidate,
+  );
+
+  if (path) {
+    movable.visible = true;
+    timeline.addTrack(path.track);
+  } else if (movable && data.problem) {
+    movable.visible = true;
+  }
+  // #at=<seconds>|start|goal: pause there. Without a path the object stands at the
+  // start or the goal. Read at load and whenever the hash changes.
+  const goTo = (at) => {
+    if (!path && movable && data.problem) applyPose(movable, at === 'goal' ? data.problem.goal : data.problem.start);
+    timeline.pause();
+    timeline.setTime(at === 'goal' ? timeline.duration : at === 'start' ? 0 : Number(at));
+    invalidate();
+  };
+  const initialAt = parseHash(win.location.hash).at;
+  if (initialAt !== undefined) goTo(initialAt);
+  else if (path) timeline.play();
+  else goTo('start');
+  win.addEventListener('hashchange', () => {
+    const at = parseHash(win.location.hash).at;
+    if (at !== undefined) goTo(at);
+  });
+
+  const rows = [['scene', data.scene?.name ?? '–']];
+  rows.push(['problem', data.problem ? data.problem.name : 'none']);
+  if (data.path) {
+    rows.push(['path length', `${fmt(data.path.length)} (metric)`]);
+    rows.push(['waypoints', String(data.path.waypoints.length)]);
+    if (data.path.status) rows.push(['path status', data.path.status]);
+  } else {
+    rows.push(['path', 'none']);
+  }
+  if (data.roadmap) {
+    rows.push(['vertices', String(data.roadmap.vertex_count)]);
+    rows.push(['edges', String(data.roadmap.edges.length / 2)]);
+  } else {
+    rows.push(['roadmap', 'none']);
+  }
+  fillPanel(doc, data, rows);
+  addToggle(doc, 'ghosts', data.problem ? built.ghosts : null, invalidate);
+  addToggle(doc, 'roadmap', roadmap?.group, invalidate);
+  addToggle(doc, 'path', path?.group, invalidate);
+  if (roadmap) fillLegend(doc, roadmap.range);
+
+  const resize = () => {
+    camera.aspect = win.innerWidth / win.innerHeight;
+    camera.updateProjectionMatrix();
+    renderer.setSize(win.innerWidth, win.innerHeight);
+    path?.lineMaterial.resolution.set(win.innerWidth, win.innerHeight);
+    invalidate();
+  };
+  win.addEventListener('resize', resize);
+  resize();
+  const tBuilt = win.performance.now();
+  render(); // draw once now, so a screenshot taken at load shows the scene
+  const tDrawn = win.performance.now();
+
+  let last = null;
+  const loop = (now) => {
+    if (last !== null) timeline.tick(Math.min(0.1, (now - last) / 1000));
+    last = now;
+    if (dirty) render();
+    win.requestAnimationFrame(loop);
+  };
+  win.requestAnimationFrame(loop);
+
+  // For tests and scripts (test/viewer/): read-only views and the clock.
+  win.regripViewer = {
+    data,
+    timeline,
+    setTime: (t) => {
+      timeline.pause();
+      timeline.setTime(t);
+      render();
+    },
+    render,
+    /// The solid movable object's pose {p, q: [w, x, y, z]}, or null when hidden.
+    movablePose: () =>
+      movable?.visible
+        ? { p: movable.position.toArray(), q: [movable.quaternion.w, movable.quaternion.x, movable.quaternion.y, movable.quaternion.z] }
+        : null,
+    counts: () => ({
+      objects: data.objects.length,
+      roadmapPoints: roadmap ? roadmap.group.children[0].geometry.attributes.position.count : 0,
+      roadmapEdges: roadmap ? roadmap.group.children[1].geometry.index.count / 2 : 0,
+      pathWaypoints: data.path ? data.path.waypoints.length : 0,
+    }),
+    /// Milliseconds spent building the scene and drawing the first frame (for profiling).
+    startup: { build: tBuilt - t0, firstFrame: tDrawn - tBuilt },
+    ready: true,
+  };
+}
+
+try {
+  start(document, window);
+} catch (e) {
+  const box = document.getElementById('error');
+  box.textContent = `regrip view: ${e.message}`;
+  box.style.display = 'block';
+  console.error('regrip view:', e);
+}
