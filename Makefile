@@ -21,14 +21,16 @@ build: deps $(BUILD)/CMakeCache.txt
 STORE      ?= $(BUILD)/ring_card.db
 
 # The main job on the bundled puzzle: check it, grow the roadmap once (paper
-# Algorithm 1, from the operator queries), plan `change` at the object level.
+# Algorithm 1, from the operator queries), plan `change` at the object level and
+# write a page that shows it.
 demo: build
 	$(REGRIP) scene check
 	@test -f $(STORE) || $(REGRIP) roadmap build --store $(STORE)
 	$(REGRIP) roadmap info --store $(STORE)
 	$(REGRIP) plan object --store $(STORE) --problem change
 	$(REGRIP) plan object --store $(STORE) --problem change --json > $(BUILD)/change_path.json
-	@echo "object path of 'change' written to $(BUILD)/change_path.json"
+	$(REGRIP) view --store $(STORE) --path $(BUILD)/change_path.json -o $(BUILD)/change.html
+	@echo "object path of 'change': $(BUILD)/change_path.json; open $(BUILD)/change.html in a browser to watch it"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

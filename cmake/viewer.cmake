@@ -36,13 +36,14 @@ target_sources(regrip_app PRIVATE ${viewer_cpp} ${REGRIP_VIEWER_OUT}/viewer_page
 
 # Tests (test/viewer/, Node's built-in runner): viewer.fixtures writes a small
 # store, a path and the pages; viewer.browser drives them in headless Chromium;
-# viewer.cli checks the command's errors, written files and --png.
+# viewer.cli checks the command's errors, written files and --png; viewer.robot the
+# robot's bodies and the grasp zones on the roadmap (docs/viewer.md).
 if(REGRIP_BUILD_TESTS)
   set(viewer_test_env REGRIP_BINARY=$<TARGET_FILE:regrip> REGRIP_VIEWER_FIXTURES=${CMAKE_BINARY_DIR}/test/viewer)
   add_test(NAME viewer.fixtures
            COMMAND ${CMAKE_COMMAND} -E env ${viewer_test_env} ${REGRIP_NODE} ${CMAKE_SOURCE_DIR}/test/viewer/make_fixtures.mjs)
-  set_tests_properties(viewer.fixtures PROPERTIES FIXTURES_SETUP viewer_pages TIMEOUT 180)
-  foreach(t browser cli)
+  set_tests_properties(viewer.fixtures PROPERTIES FIXTURES_SETUP viewer_pages TIMEOUT 300)
+  foreach(t browser cli robot)
     add_test(NAME viewer.${t}
              COMMAND ${CMAKE_COMMAND} -E env ${viewer_test_env} ${REGRIP_NODE} --test
                      ${CMAKE_SOURCE_DIR}/test/viewer/${t}.test.mjs)

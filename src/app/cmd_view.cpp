@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "app/viewer/page_writer.hpp"
@@ -15,8 +18,11 @@ namespace regrip::app {
 namespace {
 
 struct ViewOptions {
-  std::string puzzle, store, problem, path, out, png, at = "0";
+  std::string puzzle, store, problem, path, out, png, at = "0", zone, frame = "scene";
+  std::vector<std::string> joints;
+  bool robot = false, no_robot = false;
   int width = 800, height = 600;
+  int vertex = -1;
 };
 
 void view(const ViewOptions& o) {
@@ -27,7 +33,8 @@ void view(const ViewOptions& o) {
     if (o.at.empty() || *end != '\0' || !std::isfinite(t) || t < 0)
       throw InputError("", "--at", "must be a time >= 0 [s], 'start' or 'goal', not '" + o.at + "'");
   }
-  viewer::ViewInputs in{scene::loadPuzzle(puzzleDirOrDefault(o.puzzle)), {}, {}, {}};
+  viewer::ViewInputs in;
+  in.puzzle = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
   if (!o.path.empty()) in.path = viewer::readObjectPath(o.path);
   if (!o.problem.empty()) {
     in.problem = o.problem;
@@ -36,6 +43,24 @@ void view(const ViewOptions& o) {
   }
   if (in.problem) (void)in.puzzle.problems.get(*in.problem);  // unknown name: InputError now
   if (!o.store.empty()) in.store = o.store;
+  // The robot: drawn by default when the puzzle has a robot.yaml; --robot insists on
+  // it, --no-robot leaves it out (its arm and grasp names still label the zones).
+  if (o.robot && o.no_robot) throw InputError("", "--robot", "give --robot or --no-robot, not both");
+  const bool has_robot = std::filesystem::exists(in.puzzle.dir / "robot.yaml");
+  if (o.robot && !has_robot)
+    throw InputError((in.puzzle.dir / "robot.yaml").string(), "", "--robot: the puzzle has no robot.yaml");
+  if (has_robot) {
+    in.robot = grasps::loadPuzzleRobot(in.puzzle);
+    in.show_robot = !o.no_robot;
+  }
+  if (!o.joints.empty()) {
+    if (!in.robot || !in.show_robot)
+      throw InputError("", "--joints", "needs the robot (the puzzle's robot.yaml, no --no-robot)");
+    in.joints = viewer::parseJoints(*in.robot->model, o.joints);
+  }
+  in.zone = o.zone;
+  in.frame = o.frame;
+  in.vertex = o.vertex;
 
   const std::string page = viewer::renderPage(viewer::buildViewData(in));
   std::filesystem::path html = o.out;
@@ -69,6 +94,22 @@ void addViewCommands(CLI::App& app) {
                 "problem whose start and goal (and obstacles) to show; default: the path file's");
   v->add_option("--store", o.store, "roadmap store: show its vertices and edges, coloured by vertex cost");
   v->add_option("--path", o.path, "object path to animate: the JSON of `regrip plan object --json`");
+  v->add_flag("--robot", o.robot, "draw the robot's collision bodies (the default when the puzzle has a robot.yaml)");
+  v->add_flag("--no-robot", o.no_robot, "leave the robot out");
+  v->add_option("--joints", o.joints,
+                "robot joints: ARM=q1,...,q7 (an arm's chain, base to tip) or JOINT=value (a URDF joint); "
+                "repeatable; default: every arm at its home (groups.yaml)");
+  v->add_option("--zone", o.zone,
+                "ARM/GRASP: colour the roadmap by this grasp zone z(x, g) at load (needs a --store with zones); "
+                "default: by vertex cost");
+  v->add_option("--frame", o.frame,
+                "what the camera frames at load: 'scene' (the scene and the path), 'roadmap' (also the roadmap) or "
+                "'all' (also the robot)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"scene", "roadmap", "all"}));
+  v->add_option("--vertex", o.vertex,
+                "roadmap vertex to choose at load (its feasible grasps are listed; needs --store)")
+      ->check(CLI::NonNegativeNumber);
   v->add_option("-o,--out", o.out, "output HTML file");
   v->add_option("--png", o.png, "also take a screenshot in headless Chromium into this PNG file");
   v->add_option("--at", o.at, "time on the timeline for --png [s], or 'start' / 'goal'")->capture_default_str();

@@ -84,6 +84,37 @@ TEST_F(Cli, BadInputIsExitTwo) {
   EXPECT_EQ(run("bench ompl --planner NoSuchPlanner --time 1 --runs 1").status, 2);
 }
 
+// Each kind of bad input the foundation issue names: exit 2, one line naming the
+// file and the field.
+TEST_F(Cli, EachBadInputNamesFileAndField) {
+  struct Case {
+    const char* file;
+    const char* from;
+    const char* to;
+    const char* expect;  // in the message
+  };
+  const Case cases[] = {
+      {"scene.yaml", "shape: {type: box, size: [0.06, 0.04, 0.10]}", "shape: {type: mesh, file: missing.stl}",
+       "scene.yaml: field 'objects[2].shape.file': mesh file not found"},
+      {"scene.yaml", "name: ring_card", "name: [ring_card", "scene.yaml: malformed YAML at line"},
+      {"scene.yaml", "motion_resolution: 0.0005", "motion_resolution: 0.0005\nresolution: 1", "field 'resolution': unknown key"},
+      {"problems.yaml", "goal:  {p: [ 0.05, 0.0, 0.095], q: [0.5, 0.5, 0.5, 0.5]}",
+       "goal:  {p: [ 0.05, 0.0, 0.095], q: [0.5, 0.5, 0.5, 0.9]}", "field 'problems[0].goal.q': quaternion"},
+      {"problems.yaml", "start: {p: [-0.05, 0.0, 0.095]", "start: {p: [-0.05, .nan, 0.095]",
+       "field 'problems[0].start.p[1]': must be a finite number"},
+      {"problems.yaml", "start: {p: [-0.05, 0.0, 0.095]", "start: {p: [-0.05, 0.0, 0.0]",
+       "field 'problems[0].start': problem 'change': start is in collision with 'card'"},
+  };
+  for (const auto& c : cases) {
+    SetUp();
+    replaceIn(c.file, c.from, c.to);
+    const auto r = run("scene check " + puzzle());
+    EXPECT_EQ(r.status, 2) << c.expect << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.expect << "\n" << r.out;
+    EXPECT_NE(r.out.find("regrip: error: "), std::string::npos);
+  }
+}
+
 TEST_F(Cli, SceneExportWritesObjFiles) {
   const auto r = run("scene export -o " + (dir_ / "out").string());
   ASSERT_EQ(r.status, 0) << r.out;

@@ -41,6 +41,7 @@ TEST(Ik, UnreachableTargetReportsNoSolutionWithinBudget) {
   Rng rng(1);
   IkParams P;
   P.max_attempts = 20;
+  P.time_budget_s = 60.0;  // the attempt limit, not the machine's speed, must end the solve
   const Configuration far(Eigen::Vector3d(3, 0, 0), Eigen::Quaterniond::Identity());
   const IkResult r = solveIk(chain, far, chain.middle(), rng, P);
   EXPECT_EQ(r.status, IkStatus::kNoSolution);

@@ -93,3 +93,43 @@ test('--png writes a screenshot of the requested size that is not blank, and --a
   assert.ok(changed > 0.002, `start and goal screenshots differ in only ${(changed * 100).toFixed(3)}% of the pixels`);
   assert.deepEqual(readdirSync(work).filter((f) => f.startsWith('.')), [], 'a temporary file was left behind');
 });
+
+function pageData(file) {
+  const html = readFileSync(file, 'utf8');
+  return JSON.parse(html.match(/<script id="regrip-data" type="application\/json">([\s\S]*?)<\/script>/)[1]);
+}
+
+test('--joints: bad items are errors naming the item (exit 2, no file written)', () => {
+  const out = join(work, 'j.html');
+  expectInputError(['view', '--joints', 'middle=0,0,0,0,0,0,0', '-o', out], /--joints/, /middle.*neither an arm/);
+  expectInputError(['view', '--joints', 'left=0,0,0', '-o', out], /--joints/, /arm left has 7 joints, 3 values/);
+  expectInputError(['view', '--joints', 'left=0,0,0,0,0,0,x', '-o', out], /--joints/, /not a finite number/);
+  expectInputError(['view', '--joints', 'left=0,0,0,5,0,0,0', '-o', out], /--joints/, /outside its limits/);
+  expectInputError(['view', '--joints', 'left', '-o', out], /--joints/, /ARM=q1/);
+  expectInputError(['view', '--no-robot', '--joints', 'left=0,0,0,0,0,0,0', '-o', out], /--joints/, /needs the robot/);
+  expectInputError(['view', '--robot', '--no-robot', '-o', out], /--robot/);
+  expectInputError(['view', '--zone', 'left/aligned_025', '-o', out], /--zone/, /--store/);
+  expectInputError(['view', '--store', full.store, '--zone', 'left/no_such_grasp', '-o', out], /--zone/, /left\/no_such_grasp/);
+  assert.equal(existsSync(out), false);
+});
+
+test('--joints moves that arm\'s links and no others; the default is the home configuration', () => {
+  const home = join(work, 'home.html');
+  const moved = join(work, 'moved.html');
+  assert.equal(regrip(['view', '-o', home]).status, 0);
+  const r = regrip(['view', '--joints', 'left=0.5,0.2,0,-1.2,0,-0.6,0', '--joints', 'r_shoulder_pan_joint=-1.0', '-o', moved]);
+  assert.equal(r.status, 0, r.stderr);
+  const a = pageData(home).robot;
+  const b = pageData(moved).robot;
+  assert.equal(a.body_count, b.body_count);
+  const q = (robot, name) => robot.states[0].q[robot.joint_names.indexOf(name)];
+  assert.equal(q(a, 'l_shoulder_pan_joint'), 1.5, 'home from groups.yaml');
+  assert.equal(q(b, 'l_shoulder_pan_joint'), 0.5);
+  assert.equal(q(b, 'l_elbow_flex_joint'), -1.2);
+  assert.equal(q(b, 'r_shoulder_pan_joint'), -1.0);
+  const pose = (robot, link) => robot.states[0].poses[robot.links.findIndex((l) => l.name === link)];
+  assert.notDeepEqual(pose(a, 'l_forearm_link').p, pose(b, 'l_forearm_link').p, 'the left forearm did not move');
+  for (const link of ['base_link', 'torso_lift_link', 'head_link']) {
+    if (a.links.some((l) => l.name === link)) assert.deepEqual(pose(a, link), pose(b, link), `${link} moved`);
+  }
+});

@@ -1,7 +1,8 @@
 // CTest fixture of the viewer tests (viewer.fixtures): a real roadmap store grown
-// from the bundled operator queries, the object path `regrip plan object --json`
-// finds for `change` on it, and the pages `regrip view` writes from them, in
-// $REGRIP_VIEWER_FIXTURES; fixtures.json lists them for the tests.
+// from the bundled operator queries, with its grasp zones (`regrip zones build`),
+// the object path `regrip plan object --json` finds for `change` on it, and the
+// pages `regrip view` writes from them, in $REGRIP_VIEWER_FIXTURES; fixtures.json
+// lists them for the tests.
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -28,7 +29,10 @@ if (plan.status !== 'solved' || !Array.isArray(plan.path) || plan.path.length < 
 writeFileSync(pathFile, planned.stdout);
 const pathSource = 'plan object';
 
-// 3. Pages.
+// 3. Grasp zones of every vertex (the robot and grasps of the bundled puzzle).
+regripOk(['zones', 'build', '--store', store], { timeout: 170000 });
+
+// 4. Pages (the puzzle has a robot.yaml: every page shows the robot by default).
 const pages = [];
 const full = join(out, 'change_full.html');
 regripOk(['view', '--store', store, '--path', pathFile, '-o', full]);
@@ -38,5 +42,8 @@ for (const problem of ['change', 'flip', 'dhook', 'change_obstacle']) {
   regripOk(['view', '--problem', problem, '-o', html]);
   pages.push({ name: problem, html, problem });
 }
+const noRobot = join(out, 'change_no_robot.html');
+regripOk(['view', '--store', store, '--path', pathFile, '--no-robot', '-o', noRobot]);
+pages.push({ name: 'change_no_robot', html: noRobot, problem: 'change', store, path: pathFile });
 writeFileSync(join(out, 'fixtures.json'), JSON.stringify({ pages, animated: 'change_full', path_source: pathSource }, null, 2));
 console.log(`viewer fixtures in ${out}: ${pages.length} pages, path from ${pathSource}`);

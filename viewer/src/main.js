@@ -1,11 +1,12 @@
 // Entry point of the page `regrip view` writes. Reads the embedded data, builds one
 // three.js scene from layers, and wires the panel, legend and timeline.
 //
-// Layers (each a module): scene_layer (objects, ghosts), roadmap_layer, path_layer.
-// The later `robot` and `plan` sections of the data (docs/viewer.md) come as two
-// more layers: a robot layer adds link meshes posed by a track's update(t), a plan
-// layer adds a track for both arms and the object and a timeline marker per grasp
-// switch (Timeline.addMarker). Nothing else here needs to change for them.
+// Layers (each a module): scene_layer (objects, ghosts), roadmap_layer, path_layer,
+// robot_layer (the robot's collision bodies, posed from C++ forward kinematics) and
+// zones_layer (grasp zones as roadmap colours, the feasible grasps of a vertex).
+// The later `plan` section of the data (docs/viewer.md) comes as one more layer: a
+// track for both arms and the object and a timeline marker per grasp switch
+// (Timeline.addMarker).
 //
 // URL hash: #at=<seconds>|start|goal pauses the timeline at that time (--png --at
 // uses it; read at load and on every hash change); without it a path plays.
@@ -16,6 +17,8 @@ import { cssGradient } from './colormap.js';
 import { buildScene, buildMovable } from './scene_layer.js';
 import { buildRoadmap } from './roadmap_layer.js';
 import { buildPath } from './path_layer.js';
+import { buildRobot } from './robot_layer.js';
+import { buildZones, INFEASIBLE_COLOR, UNKNOWN_COLOR } from './zones_layer.js';
 import { Timeline } from './timeline.js';
 import { applyPose } from './poses.js';
 
@@ -64,18 +67,26 @@ function addToggle(doc, label, object3d, onChange) {
   doc.getElementById('toggles').appendChild(l);
 }
 
-function fillLegend(doc, range) {
-  const [lo, hi] = range;
+/// The colour legend: a title, the ramp from lo to hi; with `zone` also the colours
+/// of an infeasible vertex (z = 0) and of one without a stored zone.
+function setLegend(doc, title, lo, hi, note, zone) {
   doc.getElementById('legend').classList.remove('hidden');
   doc.getElementById('legend-bar').style.background = cssGradient();
   const ticks = doc.getElementById('legend-ticks');
+  ticks.replaceChildren();
   const values = hi > lo ? [lo, (lo + hi) / 2, hi] : [lo];
   for (const v of values) {
     const s = doc.createElement('span');
     s.textContent = Math.abs(v) >= 100 ? v.toFixed(0) : v.toPrecision(3);
     ticks.appendChild(s);
   }
-  if (!(hi > lo)) doc.getElementById('legend-title').textContent = 'vertex cost (all equal)';
+  const equal = !(hi > lo) ? (zone ? ' (all zero)' : ' (all equal)') : '';
+  doc.getElementById('legend-title').textContent = `${title}${note && !equal ? ` (${note})` : equal}`;
+  const extra = doc.getElementById('legend-extra');
+  extra.classList.toggle('hidden', !zone);
+  const hex = (c) => `#${c.toString(16).padStart(6, '0')}`;
+  doc.getElementById('swatch-infeasible').style.background = hex(INFEASIBLE_COLOR);
+  doc.getElementById('swatch-unknown').style.background = hex(UNKNOWN_COLOR);
 }
 
 function start(doc, win) {
@@ -114,13 +125,36 @@ function start(doc, win) {
     bounds.union(path.bounds);
   }
 
+  // The camera frames the scene and the path; with data.view.frame = "roadmap"
+  // (`regrip view --frame roadmap`) also the roadmap, with "all" also the robot.
+  const robot = buildRobot(data);
+  if (robot) scene.add(robot.group);
+  const frame = data.view?.frame ?? 'scene';
+  if ((frame === 'roadmap' || frame === 'all') && roadmap?.bounds) bounds.union(roadmap.bounds);
+  if (frame === 'all' && robot) bounds.union(robot.bounds);
+
   // Camera: z up, looking at the scene from the front (-y), a little right and above.
   const camera = new THREE.PerspectiveCamera(40, win.innerWidth / win.innerHeight, 0.001, 50);
   camera.up.set(0, 0, 1);
   const centre = bounds.isEmpty() ? new THREE.Vector3() : bounds.getCenter(new THREE.Vector3());
   const radius = bounds.isEmpty() ? 0.2 : Math.max(0.05, bounds.getSize(new THREE.Vector3()).length() / 2);
-  const distance = (1.15 * radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
-  camera.position.copy(centre).addScaledVector(new THREE.Vector3(0.35, -1.0, 0.45).normalize(), distance);
+  const viewDir = new THREE.Vector3(0.35, -1.0, 0.45).normalize();
+  let distance = (1.15 * radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
+  if (frame !== 'scene' && !bounds.isEmpty()) {
+    // Fit the box's corners as seen along viewDir (tighter than its bounding sphere).
+    const right = new THREE.Vector3().crossVectors(viewDir, camera.up).normalize();
+    const up = new THREE.Vector3().crossVectors(right, viewDir).normalize();
+    const tanV = Math.tan(THREE.MathUtils.degToRad(camera.fov / 2));
+    const tanH = tanV * (win.innerWidth / win.innerHeight);
+    distance = 0;
+    for (let k = 0; k < 8; ++k) {
+      const c = new THREE.Vector3(k & 1 ? bounds.max.x : bounds.min.x, k & 2 ? bounds.max.y : bounds.min.y, k & 4 ? bounds.max.z : bounds.min.z).sub(centre);
+      const depth = c.dot(viewDir);
+      distance = Math.max(distance, depth + Math.abs(c.dot(right)) / tanH, depth + Math.abs(c.dot(up)) / tanV);
+    }
+    distance *= 1.05;
+  }
+  camera.position.copy(centre).addScaledVector(viewDir, distance);
   camera.lookAt(centre);
 
   const controls = new OrbitControls(camera, renderer.domElement);
@@ -158,6 +192,7 @@ function start(doc, win) {
     invalidate,
   );
 
+  if (robot?.track) timeline.addTrack(robot.track);
   if (path) {
     movable.visible = true;
     timeline.addTrack(path.track);
@@ -193,14 +228,32 @@ function start(doc, win) {
   if (data.roadmap) {
     rows.push(['vertices', String(data.roadmap.vertex_count)]);
     rows.push(['edges', String(data.roadmap.edges.length / 2)]);
+    const z = data.roadmap.zones;
+    rows.push(['zones', z ? `${z.feasible} of ${z.records} feasible` : 'none']);
   } else {
     rows.push(['roadmap', 'none']);
   }
+  rows.push(['robot', robot ? `${data.robot.name} (${robot.bodyCount} bodies)` : 'none']);
   fillPanel(doc, data, rows);
   addToggle(doc, 'ghosts', data.problem ? built.ghosts : null, invalidate);
   addToggle(doc, 'roadmap', roadmap?.group, invalidate);
   addToggle(doc, 'path', path?.group, invalidate);
-  if (roadmap) fillLegend(doc, roadmap.range);
+  addToggle(doc, 'robot', robot?.group, invalidate);
+  const zones = buildZones({
+    doc,
+    data,
+    roadmap,
+    robot,
+    movableGeometry: built.movableGeometry,
+    camera,
+    canvas: renderer.domElement,
+    invalidate,
+    setLegend: (...args) => setLegend(doc, ...args),
+  });
+  if (zones) {
+    scene.add(zones.group);
+    if (Number.isInteger(data.view?.vertex)) zones.selectVertex(data.view.vertex);
+  }
 
   const resize = () => {
     camera.aspect = win.innerWidth / win.innerHeight;
@@ -244,7 +297,23 @@ function start(doc, win) {
       roadmapPoints: roadmap ? roadmap.group.children[0].geometry.attributes.position.count : 0,
       roadmapEdges: roadmap ? roadmap.group.children[1].geometry.index.count / 2 : 0,
       pathWaypoints: data.path ? data.path.waypoints.length : 0,
+      robotLinks: robot ? robot.linkCount : 0,
+      robotBodies: robot ? robot.bodyCount : 0,
     }),
+    /// Zones: {colourBy: 'cost' | 'zone', arm, grasp, vertex} and the controls.
+    zoneState: () => zones?.state() ?? null,
+    selectZone: (arm, grasp) => zones?.selectZone(arm, grasp),
+    colourBy: (mode) => zones?.colourBy(mode),
+    selectVertex: (v) => zones?.selectVertex(v),
+    /// Where vertex v is drawn, in client (CSS pixel) coordinates.
+    screenOf: (v) => {
+      const p = data.roadmap.positions;
+      const w = new THREE.Vector3(p[3 * v], p[3 * v + 1], p[3 * v + 2]).project(camera);
+      const r = renderer.domElement.getBoundingClientRect();
+      return { x: r.left + ((w.x + 1) / 2) * r.width, y: r.top + ((1 - w.y) / 2) * r.height };
+    },
+    /// The roadmap's vertex colours (linear RGB, flat), as drawn.
+    vertexColors: () => (roadmap ? Array.from(roadmap.colors) : []),
     /// Milliseconds spent building the scene and drawing the first frame (for profiling).
     startup: { build: tBuilt - t0, firstFrame: tDrawn - tBuilt },
     ready: true,

@@ -4,12 +4,14 @@
 import * as THREE from 'three';
 import { rampColor, normalizer } from './colormap.js';
 
-function linearColor(u) {
+export function linearColor(u) {
   const [r, g, b] = rampColor(u);
   return new THREE.Color().setRGB(r, g, b, THREE.SRGBColorSpace);
 }
 
-/// Returns {group, range: [lo, hi]} or null when the data has no roadmap.
+/// Returns {group, range: [lo, hi], bounds, recolor(colorOf), colors} or null when
+/// the data has no roadmap. recolor(colorOf) sets vertex v (and its edges' ends)
+/// to colorOf(v), a THREE.Color; recolor() goes back to the cost colours.
 export function buildRoadmap(roadmap) {
   if (!roadmap) return null;
   const n = roadmap.vertex_count;
@@ -22,8 +24,9 @@ export function buildRoadmap(roadmap) {
   const hi = roadmap.cost_max ?? costs.reduce((a, b) => Math.max(a, b), -Infinity);
   const norm = normalizer(lo, hi);
   const colors = new Float32Array(3 * n);
+  const costColor = (v) => linearColor(norm(costs[v]));
   for (let v = 0; v < n; ++v) {
-    const c = linearColor(norm(costs[v]));
+    const c = costColor(v);
     colors.set([c.r, c.g, c.b], 3 * v);
   }
 
@@ -49,5 +52,13 @@ export function buildRoadmap(roadmap) {
   lines.name = 'roadmap edges';
   group.add(lines);
   pointGeometry.computeBoundingBox();
-  return { group, range: [lo, hi], bounds: pointGeometry.boundingBox };
+  const recolor = (colorOf = costColor) => {
+    for (let v = 0; v < n; ++v) {
+      const c = colorOf(v);
+      colors.set([c.r, c.g, c.b], 3 * v);
+    }
+    pointGeometry.attributes.color.needsUpdate = true;
+    edgeGeometry.attributes.color.needsUpdate = true;
+  };
+  return { group, range: [lo, hi], bounds: pointGeometry.boundingBox, recolor, colors, points };
 }

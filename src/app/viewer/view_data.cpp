@@ -2,12 +2,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "regrip/core/error.hpp"
 #include "regrip/roadmap/store.hpp"
+#include "regrip/robot/workspace.hpp"
 
 namespace regrip::app::viewer {
 
@@ -87,20 +90,81 @@ json objectJson(const scene::SceneObject& o, scene::Role role, MeshTable& meshes
           {"pose", poseJson(o.pose)}};
 }
 
-json roadmapJson(const scene::Scene& scene, const std::filesystem::path& file) {
+/// The store's zones z(x, g), per arm, per grasp of that arm, per vertex (null where
+/// the store holds no record: a vertex whose zones were never computed). Arm and
+/// grasp names come from the puzzle's robot when it is loaded.
+json zonesJson(const std::vector<roadmap::ZoneRecord>& zones, int vertex_count, const grasps::PuzzleRobot* pr,
+               const std::string& hash, const std::string& file) {
+  std::map<int, std::map<int, std::vector<std::optional<double>>>> table;  // arm -> grasp -> vertex
+  if (pr) {
+    for (int a = 0; a < int(pr->model->arms().size()); ++a)
+      for (int g : pr->grasps.forArm(pr->model->arm(a).name))
+        table[a][g].assign(std::size_t(vertex_count), std::nullopt);
+  }
+  std::size_t feasible = 0;
+  double hi = 0;
+  for (const auto& z : zones) {
+    if (z.vertex < 0 || z.vertex >= vertex_count)
+      throw InputError(file, "zones",
+                       "a zone refers to vertex " + std::to_string(z.vertex) + " of " + std::to_string(vertex_count));
+    if (pr && (z.arm < 0 || z.arm >= int(pr->model->arms().size())))
+      throw InputError(file, "zones",
+                       "a zone refers to arm " + std::to_string(z.arm) + ", the robot has " +
+                           std::to_string(pr->model->arms().size()) + " (rebuild: regrip zones build --all)");
+    if (pr && (z.grasp < 0 || z.grasp >= int(pr->grasps.grasps.size()) ||
+               !pr->grasps.grasps[z.grasp].forArm(pr->model->arm(z.arm).name)))
+      throw InputError(file, "zones",
+                       "a zone refers to grasp " + std::to_string(z.grasp) + ", not a grasp of arm '" +
+                           pr->model->arm(z.arm).name + "' in " + pr->grasps.file.string() +
+                           " (rebuild: regrip zones build --all)");
+    auto& column = table[z.arm][z.grasp];
+    if (column.empty()) column.assign(std::size_t(vertex_count), std::nullopt);
+    column[std::size_t(z.vertex)] = sixDigits(z.length);
+    feasible += z.length > 0;
+    hi = std::max(hi, z.length);
+  }
+  json arms = json::array();
+  for (const auto& [a, by_grasp] : table) {
+    json grasp_ids = json::array(), grasp_index = json::array(), values = json::array();
+    for (const auto& [g, column] : by_grasp) {
+      grasp_index.push_back(g);
+      grasp_ids.push_back(pr ? pr->grasps.grasps[g].id : "grasp " + std::to_string(g));
+      json col = json::array();
+      for (const auto& v : column) col.push_back(v ? json(*v) : json(nullptr));
+      values.push_back(col);
+    }
+    arms.push_back({{"arm", a},
+                    {"name", pr ? pr->model->arm(a).name : "arm " + std::to_string(a)},
+                    {"grasps", grasp_index},
+                    {"grasp_ids", grasp_ids},
+                    {"values", values}});
+  }
+  json grasp_poses = nullptr;
+  if (pr) {
+    grasp_poses = json::array();
+    for (const auto& g : pr->grasps.grasps) grasp_poses.push_back({{"id", g.id}, {"pose", poseJson(g.grasp_pose)}});
+  }
+  return {{"records", zones.size()}, {"feasible", feasible}, {"max", sixDigits(hi)},
+          {"inputs_hash", hash},     {"arms", arms},         {"grasps", grasp_poses},
+          {"selected", nullptr}};
+}
+
+json roadmapJson(const scene::Scene& scene, const std::filesystem::path& file, const grasps::PuzzleRobot* pr) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError(file.string(), "", "roadmap store not found (build one with `regrip roadmap build`)");
   const auto store = roadmap::RoadmapStore::open(file, scene.geometryHash(), false);
   const roadmap::Graph graph = store.loadGraph(Metric(scene.metric_length));
   const int n = graph.vertexCount();
-  std::vector<double> positions, costs;
+  std::vector<double> positions, orientations, costs;
   positions.reserve(3 * n);
+  orientations.reserve(4 * n);
   costs.reserve(n);
   double lo = 0, hi = 0;
   for (int v = 0; v < n; ++v) {
     const auto& X = graph.vertex(v);
     for (int k = 0; k < 3; ++k) positions.push_back(roundTo(X.p[k], kPositionStep));
+    for (double c : {X.q.w(), X.q.x(), X.q.y(), X.q.z()}) orientations.push_back(roundTo(c, kQuaternionStep));
     const double c = sixDigits(graph.cost(v));
     costs.push_back(c);
     lo = v == 0 ? c : std::min(lo, c);
@@ -112,9 +176,127 @@ json roadmapJson(const scene::Scene& scene, const std::filesystem::path& file) {
     edges.push_back(e.a);
     edges.push_back(e.b);
   }
-  return {{"store", file.string()}, {"vertex_count", n}, {"edge_count", graph.edgeCount()},
-          {"positions", positions}, {"costs", costs},    {"cost_min", lo},
-          {"cost_max", hi},         {"edges", edges},    {"metadata", store.metadata()}};
+  json j{{"store", file.string()},
+         {"vertex_count", n},
+         {"edge_count", graph.edgeCount()},
+         {"positions", positions},
+         {"orientations", orientations},
+         {"costs", costs},
+         {"cost_min", lo},
+         {"cost_max", hi},
+         {"edges", edges},
+         {"metadata", store.metadata()},
+         {"zones", nullptr}};
+  const auto zones = store.loadZones();
+  if (!zones.empty()) j["zones"] = zonesJson(zones, n, pr, store.metadata("grasp_set_hash"), file.string());
+  return j;
+}
+
+const char* kindName(robot::CollisionPrimitive::Kind k) {
+  switch (k) {
+    case robot::CollisionPrimitive::Kind::kBox:
+      return "box";
+    case robot::CollisionPrimitive::Kind::kSphere:
+      return "sphere";
+    case robot::CollisionPrimitive::Kind::kCylinder:
+      return "cylinder";
+    case robot::CollisionPrimitive::Kind::kMesh:
+      return "mesh";
+  }
+  return "mesh";
+}
+
+/// Links rigidly attached to an arm's tool frame when the arm's joints move: the
+/// child link of the chain's last joint and everything below it (palm, fingers).
+std::vector<int> gripperLinks(const robot::RobotModel& model, const robot::Arm& arm) {
+  std::vector<char> in(model.links().size(), 0);
+  if (arm.chain.dof() == 0) return {};
+  const int last = model.jointIndex(arm.chain.joint(arm.chain.dof() - 1).name);
+  if (last < 0) return {};
+  in[std::size_t(model.joints()[last].child)] = 1;
+  for (int j : model.jointOrder()) {
+    const auto& J = model.joints()[j];
+    if (in[std::size_t(J.parent)]) in[std::size_t(J.child)] = 1;
+  }
+  std::vector<int> out;
+  for (int l = 0; l < int(model.links().size()); ++l)
+    if (in[std::size_t(l)] && model.links()[l].hasCollision()) out.push_back(l);
+  return out;
+}
+
+/// The robot's collision bodies (the collision checker's primitives, drawn from
+/// their picture meshes) and one state: every body-carrying link's world pose at
+/// joint vector q, the root at robot.yaml's base pose.
+json robotJson(const grasps::PuzzleRobot& pr, const Eigen::VectorXd& q, MeshTable& meshes) {
+  const robot::RobotModel& model = *pr.model;
+  robot::Workspace ws(model);
+  ws.q = q;
+  robot::updateKinematics(model, pr.X_WR, ws);
+  json links = json::array(), poses = json::array();
+  std::map<int, int> entry;  // model link -> index in `links`
+  int bodies = 0;
+  for (int l = 0; l < int(model.links().size()); ++l) {
+    const robot::Link& link = model.links()[l];
+    if (!link.hasCollision()) continue;
+    json b = json::array();
+    for (std::size_t k = 0; k < link.collision.size(); ++k) {
+      const auto& p = link.collision[k];
+      json body{{"kind", kindName(p.kind)},
+                {"mesh", meshes.add("robot/" + link.name + "/" + std::to_string(k), p.mesh)},
+                {"pose", poseJson(p.X_LG)}};
+      switch (p.kind) {
+        case robot::CollisionPrimitive::Kind::kBox:
+          body["size"] = {p.box_size.x(), p.box_size.y(), p.box_size.z()};
+          break;
+        case robot::CollisionPrimitive::Kind::kSphere:
+          body["radius"] = p.radius;
+          break;
+        case robot::CollisionPrimitive::Kind::kCylinder:
+          body["radius"] = p.radius;
+          body["length"] = p.length;
+          break;
+        case robot::CollisionPrimitive::Kind::kMesh:
+          break;
+      }
+      b.push_back(body);
+      ++bodies;
+    }
+    entry[l] = int(links.size());
+    links.push_back({{"name", link.name}, {"bodies", b}});
+    poses.push_back(poseJson(ws.X_WL[std::size_t(l)].configuration()));
+  }
+  json joint_names = json::array();
+  std::vector<double> values;
+  for (int v = 0; v < model.variableCount(); ++v) {
+    joint_names.push_back(model.variableJoint(v).name);
+    values.push_back(sixDigits(q[v]));
+  }
+  json arms = json::array();
+  for (const auto& arm : model.arms()) {
+    std::vector<double> home;
+    for (std::size_t i = 0; i < arm.variables.size(); ++i) home.push_back(arm.home[int(i)]);
+    const Configuration X_WT = ws.X_WL[std::size_t(arm.tip_link)].configuration();
+    json gripper = json::array();
+    for (int l : gripperLinks(model, arm))
+      gripper.push_back(
+          {{"link", entry.at(l)}, {"pose", poseJson(X_WT.inverse() * ws.X_WL[std::size_t(l)].configuration())}});
+    arms.push_back({{"name", arm.name},
+                    {"variables", arm.variables},
+                    {"home", home},
+                    {"tool_link", model.links()[arm.tip_link].name},
+                    {"tool_pose", poseJson(X_WT)},
+                    {"gripper", gripper}});
+  }
+  return {{"name", model.name()},
+          {"file", pr.file.string()},
+          {"urdf", model.urdfFile().string()},
+          {"base_pose", poseJson(pr.X_WR)},
+          {"body_count", bodies},
+          {"link_count", int(model.links().size())},
+          {"links", links},
+          {"joint_names", joint_names},
+          {"arms", arms},
+          {"states", json::array({{{"t", 0}, {"q", values}, {"poses", poses}}})}};
 }
 
 json pathJson(const ObjectPath& path, const Metric& metric) {
@@ -149,6 +331,60 @@ Eigen::VectorXd numbers(const json& v, int n, const std::string& file, const std
 }
 
 }  // namespace
+
+Eigen::VectorXd parseJoints(const robot::RobotModel& model, const std::vector<std::string>& items) {
+  Eigen::VectorXd q = model.defaultVariables();
+  auto number = [](const std::string& item, const std::string& text) {
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(x))
+      throw InputError("", "--joints", "'" + item + "': '" + text + "' is not a finite number");
+    return x;
+  };
+  auto set = [&](const std::string& item, int variable, double x) {
+    const robot::Joint& J = model.variableJoint(variable);
+    if (x < J.lower - 1e-9 || x > J.upper + 1e-9)
+      throw InputError("", "--joints",
+                       "'" + item + "': joint " + J.name + " = " + std::to_string(x) + " is outside its limits [" +
+                           std::to_string(J.lower) + ", " + std::to_string(J.upper) + "]");
+    q[variable] = x;
+  };
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("", "--joints", "'" + item + "': expected ARM=q1,q2,... or JOINT=value");
+    const std::string name = item.substr(0, eq), rest = item.substr(eq + 1);
+    std::vector<std::string> parts;
+    for (std::size_t pos = 0;;) {
+      const auto comma = rest.find(',', pos);
+      parts.push_back(rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+    if (const int a = model.armIndex(name); a >= 0) {
+      const auto& arm = model.arm(a);
+      if (parts.size() != arm.variables.size())
+        throw InputError("", "--joints",
+                         "'" + item + "': arm " + name + " has " + std::to_string(arm.variables.size()) + " joints, " +
+                             std::to_string(parts.size()) + " values given");
+      for (std::size_t i = 0; i < parts.size(); ++i) set(item, arm.variables[i], number(item, parts[i]));
+      continue;
+    }
+    const int j = model.jointIndex(name);
+    if (j < 0) {
+      std::string arms;
+      for (const auto& arm : model.arms()) arms += (arms.empty() ? "" : ", ") + arm.name;
+      throw InputError(
+          "", "--joints",
+          "'" + item + "': '" + name + "' is neither an arm (" + arms + ") nor a joint of " + model.name());
+    }
+    const int v = model.joints()[j].variable;
+    if (v < 0) throw InputError("", "--joints", "'" + item + "': joint " + name + " is fixed or a mimic joint");
+    if (parts.size() != 1) throw InputError("", "--joints", "'" + item + "': one value for a joint");
+    set(item, v, number(item, parts[0]));
+  }
+  return q;
+}
 
 ObjectPath readObjectPath(const std::filesystem::path& file) {
   const std::string f = file.string();
@@ -228,11 +464,41 @@ json buildViewData(const ViewInputs& in) {
             {"objects", objects},
             {"movable", movable},
             {"problem", problem},
-            {"roadmap", in.store ? roadmapJson(scene, *in.store) : json(nullptr)},
+            {"roadmap", in.store ? roadmapJson(scene, *in.store, in.robot ? &*in.robot : nullptr) : json(nullptr)},
             {"path", in.path ? pathJson(*in.path, metric) : json(nullptr)},
-            // Reserved for the robot and manipulation layers (docs/viewer.md).
             {"robot", nullptr},
+            {"view", {{"frame", in.frame}}},
+            // Reserved for the manipulation layer (docs/viewer.md).
             {"plan", nullptr}};
+  if (in.robot && in.show_robot) {
+    const Eigen::VectorXd q = in.joints.size() > 0 ? in.joints : in.robot->model->defaultVariables();
+    data["robot"] = robotJson(*in.robot, q, meshes);
+    data["meshes"] = meshes.table();  // now with the robot's bodies
+  }
+  if (in.vertex >= 0) {
+    if (!data["roadmap"].is_object()) throw InputError("", "--vertex", "needs a --store");
+    const int n = data["roadmap"]["vertex_count"].get<int>();
+    if (in.vertex >= n)
+      throw InputError(
+          "", "--vertex",
+          std::to_string(in.vertex) + " is not a vertex of the store (" + std::to_string(n) + " vertices)");
+    data["view"]["vertex"] = in.vertex;
+  }
+  if (!in.zone.empty()) {
+    json& zones = data["roadmap"].is_object() ? data["roadmap"]["zones"] : data["roadmap"];
+    if (!zones.is_object()) throw InputError("", "--zone", "needs a --store that holds zones (regrip zones build)");
+    const auto slash = in.zone.find('/');
+    const std::string arm = in.zone.substr(0, slash);
+    const std::string grasp = slash == std::string::npos ? "" : in.zone.substr(slash + 1);
+    bool found = false;
+    for (const auto& a : zones["arms"]) {
+      if (a["name"] != arm) continue;
+      for (const auto& g : a["grasp_ids"]) found = found || g == grasp;
+    }
+    if (!found)
+      throw InputError("", "--zone", "'" + in.zone + "' is not ARM/GRASP of an arm and grasp in the store's zones");
+    zones["selected"] = {{"arm", arm}, {"grasp", grasp}};
+  }
   return data;
 }
 

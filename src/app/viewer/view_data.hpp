@@ -11,6 +11,7 @@
 
 #include "regrip/core/configuration.hpp"
 #include "regrip/core/metric.hpp"
+#include "regrip/grasps/setup.hpp"
 #include "regrip/scene/scene.hpp"
 
 namespace regrip::app::viewer {
@@ -36,15 +37,36 @@ struct ObjectPath {
 /// quaternion far from unit norm).
 ObjectPath readObjectPath(const std::filesystem::path& file);
 
+/// Reads `--joints` items into the robot's joint vector, starting from its default
+/// (every arm at its home from groups.yaml, other joints at 0 or their nearer
+/// limit). Each item is `ARM=q1,q2,...` (an arm's chain joints, base to tip) or
+/// `JOINT=value` (one URDF joint by name, [rad] or [m]).
+/// @throws InputError (field "--joints") for an unknown arm or joint, a wrong count,
+/// a value that is not a finite number or outside the joint's limits.
+Eigen::VectorXd parseJoints(const robot::RobotModel& model, const std::vector<std::string>& items);
+
 struct ViewInputs {
   scene::Puzzle puzzle;
   std::optional<std::string> problem;          ///< problem name
   std::optional<std::filesystem::path> store;  ///< roadmap store
   std::optional<ObjectPath> path;
+  /// The puzzle's robot (robot.yaml): names the arms and grasps of the store's
+  /// zones; its bodies are drawn when `show_robot`.
+  std::optional<grasps::PuzzleRobot> robot;
+  bool show_robot = false;
+  Eigen::VectorXd joints;  ///< the robot's joint vector; empty: the default (arms at home)
+  /// "ARM/GRASP" (names): the zone the page colours the roadmap by at load; empty:
+  /// vertex cost. @throws InputError from buildViewData when it names no zone there.
+  std::string zone;
+  /// What the page's camera frames at load: "scene" (scene and path) or "all" (also
+  /// the roadmap and the robot); "roadmap": scene, path and roadmap.
+  std::string frame = "scene";
+  int vertex = -1;  ///< roadmap vertex the page chooses at load; -1: none. @throws InputError when out of range
 };
 
-/// Builds the page data. @throws InputError for an unknown problem or a store that
-/// is missing, not a store, or built for another scene.
+/// Builds the page data. @throws InputError for an unknown problem, a store that
+/// is missing, not a store, or built for another scene, zones that do not fit the
+/// robot's arms or grasp set, or a `zone` that names no arm / grasp.
 nlohmann::json buildViewData(const ViewInputs& in);
 
 }  // namespace regrip::app::viewer
