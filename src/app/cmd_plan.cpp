@@ -62,7 +62,7 @@ int planObject(const PlanObjectOptions& o) {
   const double setup_s = since(t);
   roadmap::seedOmpl(o.seed);
   const auto r = runObjectQuery(worlds, problem, graph, o.params, o.shortcut);
-  if (o.learn) store.saveCosts(graph.costs());  // paper Table II: costs persist across runs
+  if (o.learn) store.saveCosts(graph);  // paper Table II: costs persist across runs
   const auto& s = r.plan.stats;
   const nlohmann::json timings{{"load", load_s},           {"setup", setup_s},      {"connect", s.connect_s}, {"search", s.search_s},
                                {"validate", s.validate_s}, {"shortcut", r.shortcut_s}, {"query", r.total_s}};

@@ -61,7 +61,8 @@ double pathLength(const Metric& metric, const std::vector<Configuration>& path) 
 
 LazyPlanner::LazyPlanner(LazyPlannerParams params) : params_(params) { params_.validate(); }
 
-void LazyPlanner::bump(roadmap::Graph& graph, const Configuration& y, double sign) const {
+void LazyPlanner::bump(roadmap::Graph& graph, const Configuration& y, double sign,
+                       const std::vector<roadmap::EdgeId>* edges) const {
   // The paper applies the bump to every vertex (its roadmap is small); so do we:
   // a few thousand metric evaluations cost microseconds.
   const double r = params_.bump_radius;
@@ -70,6 +71,15 @@ void LazyPlanner::bump(roadmap::Graph& graph, const Configuration& y, double sig
     const double c = graph.cost(x) + sign * params_.bump_height / (1.0 + d * d);
     graph.setCost(x, std::max(0.0, c));
   }
+  auto bumpEdge = [&](roadmap::EdgeId e) {
+    const auto& E = graph.edge(e);
+    const double d = graph.metric()(interpolate(graph.vertex(E.a), graph.vertex(E.b), 0.5), y) / r;
+    graph.setEdgeCost(e, std::max(0.0, E.cost + sign * params_.bump_height / (1.0 + d * d)));
+  };
+  if (edges)
+    for (roadmap::EdgeId e : *edges) bumpEdge(e);
+  else
+    for (roadmap::EdgeId e = 0; e < graph.edgeCount(); ++e) bumpEdge(e);
 }
 
 ObjectPlan LazyPlanner::plan(roadmap::Graph& graph, const ValidityOracle& oracle, const ValidityOracle& query_oracle,
@@ -125,7 +135,7 @@ ObjectPlan LazyPlanner::plan(roadmap::Graph& graph, const ValidityOracle& oracle
   auto cost = [&](VertexId v) { return v < n ? graph.cost(v) : 0.0; };
   const roadmap::WeightFn weight = [&](int e, VertexId a, VertexId b, double len) {
     if (e >= 0 && eflag[e] == kInvalid) return std::numeric_limits<double>::infinity();
-    return len + w * 0.5 * (cost(a) + cost(b));
+    return len + w * (0.5 * (cost(a) + cost(b)) + (e >= 0 ? graph.edge(e).cost : 0.0));
   };
   const roadmap::VertexOkFn vertexOk = [&](VertexId v) { return vflag[v] != kInvalid; };
 
@@ -181,8 +191,12 @@ ObjectPlan LazyPlanner::plan(roadmap::Graph& graph, const ValidityOracle& oracle
       if (v < n) out.vertices.push_back(v);
     }
     out.length = pathLength(m, out.path);
-    if (params_.unbump_on_success)
-      for (VertexId v : out.vertices) bump(graph, graph.vertex(v), -1.0);
+    if (params_.unbump_on_success) {
+      std::vector<roadmap::EdgeId> used;
+      for (int e : cand.edges)
+        if (e >= 0) used.push_back(e);
+      for (VertexId v : out.vertices) bump(graph, graph.vertex(v), -1.0, &used);
+    }
     return out;
   }
   out.status = ObjectPlanStatus::kCandidateLimit;

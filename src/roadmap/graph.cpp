@@ -15,12 +15,12 @@ VertexId Graph::addVertex(const Configuration& X, double cost) {
   return VertexId(vertices_.size() - 1);
 }
 
-EdgeId Graph::addEdge(VertexId a, VertexId b) {
+EdgeId Graph::addEdge(VertexId a, VertexId b, double cost) {
   REGRIP_CHECK(a != b, "no self loops");
   REGRIP_CHECK(a >= 0 && b >= 0 && a < vertexCount() && b < vertexCount(), "edge endpoints must exist");
   if (auto e = findEdge(a, b)) return *e;
   const EdgeId e = EdgeId(edges_.size());
-  edges_.push_back({a, b, metric_(vertices_[a], vertices_[b])});
+  edges_.push_back({a, b, metric_(vertices_[a], vertices_[b]), cost});
   adjacency_[a].push_back({b, e});
   adjacency_[b].push_back({a, e});
   return e;

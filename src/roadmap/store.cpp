@@ -23,7 +23,8 @@ CREATE TABLE IF NOT EXISTS vertices(
   zones_stale INTEGER NOT NULL DEFAULT 1);
 CREATE TABLE IF NOT EXISTS edges(
   id INTEGER PRIMARY KEY, a INTEGER NOT NULL REFERENCES vertices(id),
-  b INTEGER NOT NULL REFERENCES vertices(id), length REAL NOT NULL);
+  b INTEGER NOT NULL REFERENCES vertices(id), length REAL NOT NULL,
+  cost REAL NOT NULL DEFAULT 0);
 CREATE TABLE IF NOT EXISTS zones(
   vertex INTEGER NOT NULL REFERENCES vertices(id), arm INTEGER NOT NULL, grasp INTEGER NOT NULL,
   length REAL NOT NULL, PRIMARY KEY(vertex, arm, grasp));
@@ -193,12 +194,12 @@ Graph RoadmapStore::loadGraph(const Metric& metric) const {
     if (!X.isValid(1e-9)) throw InputError(file_.string(), "vertices", "vertex " + std::to_string(v.integer(0)) + " is not a valid pose");
     g.addVertex(X, v.real(8));
   }
-  Stmt e(db_, "SELECT id, a, b FROM edges ORDER BY id", file_.string());
+  Stmt e(db_, "SELECT id, a, b, cost FROM edges ORDER BY id", file_.string());
   while (e.step()) {
     const long long a = e.integer(1), b = e.integer(2);
     if (e.integer(0) != g.edgeCount() || a < 0 || b < 0 || a >= g.vertexCount() || b >= g.vertexCount() || a == b)
       throw InputError(file_.string(), "edges", "edge " + std::to_string(e.integer(0)) + " is malformed (corrupt store)");
-    g.addEdge(int(a), int(b));
+    g.addEdge(int(a), int(b), e.real(3));
   }
   return g;
 }
@@ -219,15 +220,17 @@ void RoadmapStore::saveGraph(const Graph& g, const std::map<std::string, std::st
     iv.bind(1, v).bind(2, X.p.x()).bind(3, X.p.y()).bind(4, X.p.z());
     iv.bind(5, X.q.w()).bind(6, X.q.x()).bind(7, X.q.y()).bind(8, X.q.z()).bind(9, g.cost(v)).run();
   }
-  Stmt ie(db_, "INSERT INTO edges(id, a, b, length) VALUES(?,?,?,?)", file_.string());
+  Stmt ie(db_, "INSERT INTO edges(id, a, b, length, cost) VALUES(?,?,?,?,?)", file_.string());
   Stmt stale(db_, "UPDATE vertices SET zones_stale = 1 WHERE id IN (?, ?)", file_.string());
   for (EdgeId e = EdgeId(ne); e < g.edgeCount(); ++e) {
     const auto& E = g.edge(e);
-    ie.bind(1, e).bind(2, E.a).bind(3, E.b).bind(4, E.length).run();
+    ie.bind(1, e).bind(2, E.a).bind(3, E.b).bind(4, E.length).bind(5, E.cost).run();
     stale.bind(1, E.a).bind(2, E.b).run();  // z(x, g) is a minimum over x's edges
   }
   Stmt uc(db_, "UPDATE vertices SET cost = ? WHERE id = ?", file_.string());
   for (VertexId v = 0; v < VertexId(nv); ++v) uc.bind(1, g.cost(v)).bind(2, v).run();
+  Stmt uec(db_, "UPDATE edges SET cost = ? WHERE id = ?", file_.string());
+  for (EdgeId e = 0; e < EdgeId(ne); ++e) uec.bind(1, g.edge(e).cost).bind(2, e).run();
   Stmt um(db_, "INSERT INTO meta(key, value) VALUES(?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value",
           file_.string());
   for (const auto& [k, v] : metadata) {
@@ -241,6 +244,15 @@ void RoadmapStore::saveCosts(const std::vector<double>& costs) {
   Transaction t(db_, file_.string());
   Stmt uc(db_, "UPDATE vertices SET cost = ? WHERE id = ?", file_.string());
   for (std::size_t v = 0; v < costs.size(); ++v) uc.bind(1, costs[v]).bind(2, int(v)).run();
+  t.commit();
+}
+
+void RoadmapStore::saveCosts(const Graph& graph) {
+  Transaction t(db_, file_.string());
+  Stmt uc(db_, "UPDATE vertices SET cost = ? WHERE id = ?", file_.string());
+  for (VertexId v = 0; v < graph.vertexCount(); ++v) uc.bind(1, graph.cost(v)).bind(2, v).run();
+  Stmt ue(db_, "UPDATE edges SET cost = ? WHERE id = ?", file_.string());
+  for (EdgeId e = 0; e < graph.edgeCount(); ++e) ue.bind(1, graph.edge(e).cost).bind(2, e).run();
   t.commit();
 }
 

@@ -137,6 +137,36 @@ TEST(LazyPlanner, LearnedCostsSteerLaterQueries) {
   EXPECT_EQ(r.stats.candidates, 1);
 }
 
+// Two routes between the same two vertices: a direct edge and a detour. Bumping
+// vertices alone raises both routes alike; the edge's own cost is what lets a
+// later query avoid the blocked edge at once.
+TEST(LazyPlanner, LearnedEdgeCostReroutesWhenRoutesShareEndpoints) {
+  Graph g(Metric(0.01));
+  const auto a = g.addVertex(at(0, 0)), b = g.addVertex(at(0.1, 0));
+  const auto c = g.addVertex(at(0.0, 0.1)), d = g.addVertex(at(0.1, 0.1));
+  g.addEdge(a, b);  // edge 0: direct, blocked
+  g.addEdge(a, c);
+  g.addEdge(c, d);
+  g.addEdge(d, b);  // the detour: 0.3 long against 0.1
+  ScriptedOracle blocked;
+  blocked.bad_motions.insert({{0, 0}, {100, 0}});
+  LazyPlannerParams p = params();
+  p.bump_height = 0.5;
+  p.bump_radius = 0.02;
+  const LazyPlanner planner(p);
+  const auto first = planner.plan(g, blocked, at(-0.01, 0), at(0.11, 0));
+  ASSERT_TRUE(first.solved());
+  EXPECT_EQ(first.stats.candidates, 2);
+  // Bumped by q = 0.5 at its first invalid state (the scripted oracle says: its
+  // middle); the detour's success unbumps only the detour's own edges.
+  EXPECT_NEAR(g.edge(0).cost, 0.5, 1e-12);
+  EXPECT_EQ(g.edge(1).cost, 0.0);
+  const auto second = planner.plan(g, blocked, at(-0.01, 0), at(0.11, 0));
+  ASSERT_TRUE(second.solved());
+  EXPECT_EQ(second.stats.candidates, 1);  // learned: straight round the detour
+  EXPECT_EQ(second.vertices, (std::vector<VertexId>{a, c, d, b}));
+}
+
 TEST(LazyPlanner, UnbumpLowersCostsButNeverBelowZero) {
   Graph g = ladder();
   LazyPlannerParams p = params();
@@ -148,6 +178,7 @@ TEST(LazyPlanner, UnbumpLowersCostsButNeverBelowZero) {
   planner.bump(g, g.vertex(1), -1.0);
   planner.bump(g, g.vertex(1), -1.0);
   for (VertexId x = 0; x < g.vertexCount(); ++x) EXPECT_GE(g.cost(x), 0.0);
+  for (const auto& e : g.edges()) EXPECT_GE(e.cost, 0.0);
   EXPECT_EQ(g.cost(1), 0.0);
   // A successful query unbumps around its path's vertices.
   planner.bump(g, g.vertex(2), +1.0);

@@ -26,7 +26,7 @@ class Store : public ::testing::Test {
     Rng rng(seed);
     for (int i = 0; i < n; ++i)
       g.addVertex(rng.configuration(Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2)), rng.uniform01());
-    for (int i = 1; i < n; ++i) g.addEdge(i, rng.uniformInt(0, i - 1));
+    for (int i = 1; i < n; ++i) g.addEdge(i, rng.uniformInt(0, i - 1), rng.uniform01());
     return g;
   }
   void sql(const std::string& statement) {
@@ -57,6 +57,7 @@ TEST_F(Store, RoundTripIsExact) {
     EXPECT_EQ(back.edge(e).a, g.edge(e).a);
     EXPECT_EQ(back.edge(e).b, g.edge(e).b);
     EXPECT_EQ(back.edge(e).length, g.edge(e).length);
+    EXPECT_EQ(back.edge(e).cost, g.edge(e).cost);
   }
   EXPECT_EQ(s.metadata("seed"), "4");
   EXPECT_EQ(s.metadata("format_version"), std::to_string(RoadmapStore::kFormatVersion));
@@ -76,6 +77,11 @@ TEST_F(Store, GrowsIncrementallyAndSavesCosts) {
   std::vector<double> costs(51, 0.25);
   s.saveCosts(costs);
   EXPECT_EQ(s.loadGraph(Metric(0.05)).cost(50), 0.25);
+  g.setEdgeCost(10, 3.5);
+  g.setCost(50, 1.25);
+  s.saveCosts(g);
+  EXPECT_EQ(s.loadGraph(Metric(0.05)).edge(10).cost, 3.5);
+  EXPECT_EQ(s.loadGraph(Metric(0.05)).cost(50), 1.25);
   EXPECT_THROW(s.saveGraph(randomGraph(10, 2)), std::logic_error);  // stores only grow
   EXPECT_EQ(s.loadGraph(Metric(0.05)).vertexCount(), 51);           // and the failed save changed nothing
 }

@@ -14,9 +14,14 @@
 // Learning: every invalid configuration y found on a candidate -- an invalid
 // vertex, or the first invalid state along an invalid edge ("some configuration y
 // in a plan candidate", section III-C) -- bumps every vertex x by
-//     c_b(x, y) = q / (1 + (d(x, y) / r)^2);
-// a valid candidate unbumps (the same formula subtracted, floored at 0) around
-// each of its vertices.
+//     c_b(x, y) = q / (1 + (d(x, y) / r)^2),
+// and every edge by c_b(m, y), m its midpoint. Edge costs are our extension of the
+// paper's vertex costs: on a sparse roadmap two routes can share both end vertices
+// (a straight slide from hole to hole, and the way round), and bumping vertices then
+// raises both alike -- only the edge can learn which one meets the obstacle. A valid
+// candidate unbumps (the same formula subtracted, floored at 0) around each of its
+// vertices: every vertex, as in the paper, but only the candidate's own edges -- a
+// valid path proves its edges free, not the blocked edge that shares its ends.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -54,7 +59,10 @@ struct LazyPlannerParams {
   int connect_enough = 3;          ///< ... stopping after this many valid edges
   double connect_radius = 0.15;    ///< ... within this distance [metric units]
   double cost_weight = 1.0;        ///< weight of vertex costs against lengths
-  double bump_height = 0.05;       ///< q of the cost bump [metric units of path length]
+  /// q of the cost bump [metric units of path length]: about a short path's length
+  /// (the ring-and-card paths are 0.25-1.0), so that two or three runs into an
+  /// obstacle outweigh a detour of that size (paper Table II).
+  double bump_height = 0.25;
   double bump_radius = 0.03;       ///< r of the cost bump [metric units]
   int max_candidates = 500;        ///< candidate paths before giving up
   bool unbump_on_success = true;   ///< lower costs around a valid candidate's vertices
@@ -101,8 +109,10 @@ class LazyPlanner {
   ObjectPlan plan(roadmap::Graph& graph, const ValidityOracle& roadmap_oracle, const ValidityOracle& query_oracle,
                   const Configuration& start, const Configuration& goal) const;
 
-  /// c_b(x, y) added to every vertex x (sign -1: the unbump, floored at 0).
-  void bump(roadmap::Graph& graph, const Configuration& y, double sign = +1.0) const;
+  /// c_b(x, y) added to every vertex x and, at its midpoint, to every edge -- or
+  /// only to the edges in `edges` when given (sign -1: the unbump, floored at 0).
+  void bump(roadmap::Graph& graph, const Configuration& y, double sign = +1.0,
+            const std::vector<roadmap::EdgeId>* edges = nullptr) const;
 
   const LazyPlannerParams& params() const { return params_; }
 

@@ -20,7 +20,8 @@ using EdgeId = int;
 
 struct Edge {
   VertexId a, b;
-  double length;  ///< metric length of the straight motion a -> b
+  double length;     ///< metric length of the straight motion a -> b
+  double cost = 0;   ///< learned cost of the edge (see object_planning/lazy_planner.hpp)
 };
 
 class Graph {
@@ -39,11 +40,12 @@ class Graph {
   double cost(VertexId v) const { return costs_[v]; }
   const std::vector<double>& costs() const { return costs_; }
   void setCost(VertexId v, double c) { costs_[v] = c; }
+  void setEdgeCost(EdgeId e, double c) { edges_[e].cost = c; }
 
   VertexId addVertex(const Configuration& X, double cost = 0.0);
   /// Adds the edge a-b (no check of validity; callers check). Returns the
   /// existing edge if a-b is already there. @throws std::logic_error if a == b.
-  EdgeId addEdge(VertexId a, VertexId b);
+  EdgeId addEdge(VertexId a, VertexId b, double cost = 0.0);
   std::optional<EdgeId> findEdge(VertexId a, VertexId b) const;
 
   /// Vertices within `radius` of X, nearest first (linear scan: roadmaps here

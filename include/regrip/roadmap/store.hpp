@@ -51,6 +51,8 @@ class RoadmapStore {
   void saveGraph(const Graph& graph, const std::map<std::string, std::string>& metadata = {});
   /// Overwrites all vertex costs (learning, paper Table II) in one transaction.
   void saveCosts(const std::vector<double>& costs);
+  /// Overwrites all vertex and edge costs from `graph` in one transaction.
+  void saveCosts(const Graph& graph);
 
   std::map<std::string, std::string> metadata() const;
   std::string metadata(const std::string& key, const std::string& fallback = "") const;
