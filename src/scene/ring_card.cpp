@@ -102,6 +102,12 @@ std::vector<KeyframeChain> ringCardChains(const Puzzle& pz) {
     for (std::size_t i = 1; i < from_start.frames.size(); ++i) c.append(from_start.frames[i]);
     c.appendReversed(from_goal);
     out.push_back(c.build());
+    // join_regions: from the flat ring high above the card to the upright ring above
+    // hole A (out of change), so the roadmap is one component: any hooked state can
+    // reach any other. High enough that no turn on the way comes near the ridge.
+    ChainBuilder j("join_regions", from_start.frames.back());
+    j.append(out.front().frames[2]);
+    out.push_back(j.build());
   }
   // change_obstacle: the block stops every route over the card, so leave hole A
   // by sliding out of the left edge, pass in front of the card, and slide into

@@ -55,6 +55,7 @@ TEST_F(RingCardSolve, ShippedQueriesMatchTheGeneratedChains) {
 }
 
 TEST_F(RingCardSolve, RoadmapEdgesAreValidAgainstTheFixedObject) {
+  EXPECT_EQ(graph_->componentCount(), 1);  // every hooked state reaches every other
   const auto world = puzzle_->scene.world();
   for (const auto& e : graph_->edges()) EXPECT_TRUE(world.isMotionValid(graph_->vertex(e.a), graph_->vertex(e.b)));
 }

@@ -93,6 +93,7 @@ TEST_F(RingCard, EveryProblemHasAValidSolutionChain) {
     EXPECT_LT(pz().scene.world().metric()(c.frames.front(), p.start), 1e-12) << name;
     EXPECT_LT(pz().scene.world().metric()(c.frames.back(), p.goal), 1e-12) << name;
   }
+  EXPECT_EQ(firstInvalidStep(pz().scene.world(), chain("join_regions")), -1);
 }
 
 TEST_F(RingCard, TheObstacleBlocksTheRoutesOverTheCard) {

@@ -25,8 +25,9 @@ struct RingCardLayout {
 
 /// One chain per bundled problem that solves it (start first, goal last), plus
 /// alternative routes: "change" (over the ridge), "change_slide" (straight through
-/// the material between the holes), "flip", "dhook", "change_obstacle" (out of the
-/// side edges and round the front of the card).
+/// the material between the holes), "flip", "dhook", "join_regions" (the flat ring
+/// of dhook to the upright ring of the others, above the card), "change_obstacle"
+/// (out of the side edges and round the front of the card).
 std::vector<KeyframeChain> ringCardChains(const Puzzle& puzzle);
 
 }  // namespace regrip::scene
