@@ -37,8 +37,7 @@ int sceneCheck(const std::filesystem::path& dir) {
   for (const auto& o : s.fixed) row(o);
   row(s.movable);
   std::printf("problems:\n");
-  const InputError* first = nullptr;
-  std::vector<InputError> errors;
+  const scene::Problem* firstInvalid = nullptr;
   for (const auto& p : pz.problems.problems) {
     const auto world = pz.worldFor(p);
     const auto a = world.check(p.start), b = world.check(p.goal);
@@ -47,16 +46,10 @@ int sceneCheck(const std::filesystem::path& dir) {
     auto verdict = [](const collision::StateReport& r) { return r.valid ? std::string("valid") : "INVALID (" + r.hit + ")"; };
     std::printf("  %-16s start %-8s goal %-8s obstacles: %s\n", p.name.c_str(), verdict(a).c_str(), verdict(b).c_str(),
                 obstacles.empty() ? "none" : obstacles.c_str());
-    try {
-      scene::validateProblem(pz, p);
-    } catch (const InputError& e) {
-      errors.push_back(e);
-    }
+    if ((!a.valid || !b.valid) && !firstInvalid) firstInvalid = &p;
   }
-  if (!errors.empty()) {
-    first = &errors.front();
-    throw *first;
-  }
+  // The report is printed whole; then the first bad problem is the error (exit 2).
+  if (firstInvalid) scene::validateProblem(pz, *firstInvalid);
   return 0;
 }
 

@@ -17,6 +17,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
+
+#include "regrip/core/interpolation.hpp"
 #include <stdexcept>
 
 namespace ob = ompl::base;
@@ -52,9 +54,6 @@ class WorldMotionValidator : public ob::MotionValidator {
   }
 
  private:
-  static Configuration interpolate(const Configuration& a, const Configuration& b, double t) {
-    return {a.p + t * (b.p - a.p), a.q.slerp(t, b.q).normalized()};
-  }
   const collision::CollisionWorld& world_;
 };
 

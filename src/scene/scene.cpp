@@ -125,21 +125,27 @@ struct Hasher {
 
 collision::CollisionWorld Scene::world() const { return world({}); }
 
-collision::CollisionWorld Scene::world(const std::vector<SceneObject>& extra) const {
-  collision::CollisionWorld w(Metric(metric_length), motion_resolution);
-  w.setMovable(movable.name, movable.shape);
-  for (const auto& o : fixed) w.addFixed(o.name, o.shape, o.pose, o.role == Role::kObstacle);
+namespace {
+
+/// The movable object, the workspace, the scene's fixed objects if asked, and `extra`.
+collision::CollisionWorld makeWorld(const Scene& s, bool with_fixed, const std::vector<SceneObject>& extra) {
+  collision::CollisionWorld w(Metric(s.metric_length), s.motion_resolution);
+  w.setMovable(s.movable.name, s.movable.shape);
+  if (with_fixed)
+    for (const auto& o : s.fixed) w.addFixed(o.name, o.shape, o.pose, o.role == Role::kObstacle);
   for (const auto& o : extra) w.addFixed(o.name, o.shape, o.pose, true);
-  w.setWorkspace(workspace_min, workspace_max);
+  w.setWorkspace(s.workspace_min, s.workspace_max);
   return w;
 }
 
+}  // namespace
+
+collision::CollisionWorld Scene::world(const std::vector<SceneObject>& extra) const {
+  return makeWorld(*this, true, extra);
+}
+
 collision::CollisionWorld Scene::obstacleWorld(const std::vector<SceneObject>& obstacles) const {
-  collision::CollisionWorld w(Metric(metric_length), motion_resolution);
-  w.setMovable(movable.name, movable.shape);
-  for (const auto& o : obstacles) w.addFixed(o.name, o.shape, o.pose, true);
-  w.setWorkspace(workspace_min, workspace_max);
-  return w;
+  return makeWorld(*this, false, obstacles);
 }
 
 std::string Scene::geometryHash() const {
