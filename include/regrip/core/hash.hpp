@@ -1,7 +1,10 @@
 #pragma once
-// The one content hash of regrip: 64-bit FNV-1a. Stores record it for what their
-// contents were computed from (the scene's geometry, the zones' inputs), so a
-// change of input is detected; it is not a cryptographic hash.
+// The one content hash of regrip: 64-bit FNV-1a (prime 1099511628211) from
+// regrip's own offset basis, 1469598103934665603 -- one digit short of the
+// standard 14695981039346656037. The first versions used it; stores record hashes
+// made with it (the scene's geometry, the zones' inputs), so it stays: changing it
+// would refuse every existing store as built for another scene. A content hash for
+// detecting changed inputs, not a cryptographic one.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -12,9 +15,12 @@ namespace regrip {
 
 class Fnv1a {
  public:
+  static constexpr std::uint64_t kOffsetBasis = 1469598103934665603ULL;
+  static constexpr std::uint64_t kPrime = 1099511628211ULL;
+
   Fnv1a& add(const void* data, std::size_t n) {
     const auto* c = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ c[i]) * 1099511628211ULL;
+    for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ c[i]) * kPrime;
     return *this;
   }
   Fnv1a& add(std::string_view s) { return add(s.data(), s.size()); }
@@ -29,7 +35,7 @@ class Fnv1a {
   }
 
  private:
-  std::uint64_t h_ = 1469598103934665603ULL;
+  std::uint64_t h_ = kOffsetBasis;
 };
 
 }  // namespace regrip
