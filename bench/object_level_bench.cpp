@@ -5,7 +5,7 @@
 #include "regrip/core/interpolation.hpp"
 #include "regrip/core/rng.hpp"
 #include "regrip/object_planning/lazy_planner.hpp"
-#include "regrip/roadmap/grow.hpp"
+#include "regrip/roadmap/grow_session.hpp"
 #include "regrip/scene/keyframes.hpp"
 #include "regrip/scene/ring_card.hpp"
 
@@ -53,16 +53,18 @@ BENCHMARK(BM_GapSlideMotionCheck)->Unit(benchmark::kMicrosecond);
 void BM_LazyQueryChange(benchmark::State& st) {
   const auto w = puzzle().scene.world();
   roadmap::Graph g(w.metric());
-  roadmap::RoadmapGrower grower(w, {});
-  for (const auto& c : scene::loadQueries(scene::bundledPuzzleDir() / "queries.yaml"))
-    for (std::size_t k = 0; k + 1 < c.frames.size(); ++k) grower.grow(g, c.frames[k], c.frames[k + 1]);
+  roadmap::GrowQueries queries;
+  queries.file = (scene::bundledPuzzleDir() / "queries.yaml").string();
+  queries.chains = scene::loadQueries(queries.file);
+  roadmap::growRoadmap(w, {}, g, queries);
   const auto& p = puzzle().problems.get("change");
   const auto obstacles = puzzle().scene.obstacleWorld(p.obstacles);
   const object_planning::WorldOracle ro(obstacles), qo(w);
   const object_planning::LazyPlanner planner;
+  const roadmap::LearnedCosts fresh = roadmap::LearnedCosts::zeros(g);
   for (auto _ : st) {
-    roadmap::Graph copy = g;
-    benchmark::DoNotOptimize(planner.plan(copy, ro, qo, p.start, p.goal));
+    roadmap::LearnedCosts costs = fresh;  // the graph is shared read-only; only the costs are per query
+    benchmark::DoNotOptimize(planner.plan(g, costs, ro, qo, p.start, p.goal));
   }
 }
 BENCHMARK(BM_LazyQueryChange)->Unit(benchmark::kMicrosecond);

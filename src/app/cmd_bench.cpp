@@ -9,8 +9,9 @@
 
 #include "app/commands.hpp"
 #include "regrip/core/error.hpp"
-#include "app/object_query.hpp"
-#include "regrip/roadmap/grow.hpp"
+#include "regrip/object_planning/object_query.hpp"
+#include "regrip/roadmap/grow_session.hpp"
+#include "regrip/roadmap/learned_costs.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
 #include "regrip/roadmap/store.hpp"
 #include "regrip/scene/keyframes.hpp"
@@ -109,83 +110,116 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
 }
 
-void benchObject(const BenchObjectOptions& o) {
+/// The roadmap `bench object` plans on: from a store, or grown here from the
+/// puzzle's operator queries (timed).
+struct BenchRoadmap {
+  roadmap::Graph graph;
+  double build_s = 0;
+  std::string source;
+};
+
+BenchRoadmap benchRoadmap(const scene::Puzzle& pz, const std::filesystem::path& dir, const std::string& store_file) {
   using Clock = std::chrono::steady_clock;
+  const auto world = pz.scene.world();
+  BenchRoadmap b{roadmap::Graph(world.metric()), 0, ""};
+  if (!store_file.empty()) {
+    auto store = roadmap::RoadmapStore::open(store_file, pz.scene.geometryHash(), false);
+    b.graph = store.loadGraph(world.metric());
+    b.build_s = std::stod(store.metadata("build_seconds", "0"));
+    b.source = store_file;
+    return b;
+  }
+  const auto t = Clock::now();
+  roadmap::GrowQueries queries;
+  queries.file = (dir / "queries.yaml").string();
+  queries.chains = scene::loadQueries(queries.file);
+  roadmap::growRoadmap(world, roadmap::GrowParams{}, b.graph, queries);
+  b.build_s = std::chrono::duration<double>(Clock::now() - t).count();
+  b.source = "operator queries (queries.yaml), grown in this process";
+  return b;
+}
+
+/// `runs` object queries of one problem, each from fresh (zero) learned costs:
+/// paper Table I, nothing learned. The roadmap itself is shared, read-only.
+struct OursRuns {
+  std::vector<double> ms;
+  int solved = 0;
+  double length = 0;
+};
+
+OursRuns runOurs(const object_planning::ProblemWorlds& worlds, const scene::Problem& problem,
+                 const roadmap::Graph& graph, int runs) {
+  OursRuns out;
+  const roadmap::LearnedCosts fresh = roadmap::LearnedCosts::zeros(graph);
+  for (int r = 0; r < runs; ++r) {
+    roadmap::LearnedCosts costs = fresh;
+    const auto res =
+        object_planning::runObjectQuery(worlds, problem, graph, costs, object_planning::LazyPlannerParams{}, false);
+    out.ms.push_back(1e3 * res.total_s);
+    out.solved += res.plan.solved();
+    out.length = res.length;
+  }
+  return out;
+}
+
+/// OMPL's planner on the same problem: (solved runs, median seconds with unsolved
+/// runs counted at the budget).
+std::pair<int, double> runOmpl(const object_planning::ProblemWorlds& worlds, const scene::Problem& problem,
+                               const std::string& planner, int runs, double time_s) {
+  std::vector<double> times;
+  int solved = 0;
+  for (int r = 0; r < runs; ++r) {
+    const auto run = roadmap::runOmplPlanner(worlds.full, problem.start, problem.goal, planner, time_s);
+    solved += run.solved;
+    times.push_back(run.solved ? run.seconds : time_s);
+  }
+  return {solved, median(times)};
+}
+
+void benchObject(const BenchObjectOptions& o) {
   if (o.runs < 1) throw InputError("", "--runs", "must be at least 1");
   if (o.ompl_runs < 0) throw InputError("", "--ompl-runs", "must be >= 0");
   const auto dir = puzzleDirOrDefault(o.puzzle);
   const scene::Puzzle pz = scene::loadPuzzle(dir);
   roadmap::seedOmpl(o.seed);
-  // The roadmap: from a store, or grown here from the puzzle's operator queries.
-  const auto world = pz.scene.world();
-  roadmap::Graph graph(world.metric());
-  double build_s = 0;
-  std::string source;
-  if (!o.store.empty()) {
-    auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
-    graph = store.loadGraph(world.metric());
-    build_s = std::stod(store.metadata("build_seconds", "0"));
-    source = o.store;
-  } else {
-    const auto t = Clock::now();
-    roadmap::RoadmapGrower grower(world, roadmap::GrowParams{});
-    for (const auto& c : scene::loadQueries(dir / "queries.yaml"))
-      for (std::size_t k = 0; k + 1 < c.frames.size(); ++k) grower.grow(graph, c.frames[k], c.frames[k + 1]);
-    build_s = std::chrono::duration<double>(Clock::now() - t).count();
-    source = "operator queries (queries.yaml), grown in this process";
-  }
+  const BenchRoadmap rm = benchRoadmap(pz, dir, o.store);
+  const roadmap::Graph& graph = rm.graph;
   nlohmann::json rows = nlohmann::json::array();
   if (!o.json)
     std::printf("roadmap: %s: %d vertices, %d edges, built in %.2f s\n"
                 "%-16s %6s %7s %11s %11s %9s | %-11s %5s %7s %10s %10s\n",
-                source.c_str(), graph.vertexCount(), graph.edgeCount(), build_s, "problem", "runs", "solved",
+                rm.source.c_str(), graph.vertexCount(), graph.edgeCount(), rm.build_s, "problem", "runs", "solved",
                 "median_ms", "p95_ms", "length", "ompl", "runs", "solved", "median_s", "ratio");
   for (const auto& name : o.problems) {
     const scene::Problem& problem = pz.problems.get(name);
     scene::validateProblem(pz, problem);
-    const ProblemWorlds worlds(pz, problem);
-    std::vector<double> ms;
-    int solved = 0;
-    double length = 0;
-    for (int r = 0; r < o.runs; ++r) {
-      roadmap::Graph g = graph;  // fresh costs each run (paper Table I: nothing learned)
-      const auto res = runObjectQuery(worlds, problem, g, object_planning::LazyPlannerParams{}, false);
-      ms.push_back(1e3 * res.total_s);
-      solved += res.plan.solved();
-      length = res.length;
-    }
-    const double ours_s = percentile(ms, 0.5) / 1e3;
+    const object_planning::ProblemWorlds worlds(pz, problem);
+    const OursRuns ours = runOurs(worlds, problem, graph, o.runs);
+    const double ours_s = percentile(ours.ms, 0.5) / 1e3;
     for (const auto& planner : o.planners) {
-      std::vector<double> times;
-      int ompl_solved = 0;
-      for (int r = 0; r < o.ompl_runs; ++r) {
-        const auto run = roadmap::runOmplPlanner(worlds.full, problem.start, problem.goal, planner, o.ompl_time_s);
-        ompl_solved += run.solved;
-        times.push_back(run.solved ? run.seconds : o.ompl_time_s);
-      }
-      const double ompl_median = median(times);
+      const auto [ompl_solved, ompl_median] = runOmpl(worlds, problem, planner, o.ompl_runs, o.ompl_time_s);
       // With unsolved runs counted at the budget, the ratio is a lower bound.
       const bool bound = ompl_solved * 2 <= o.ompl_runs;
-      nlohmann::json row{{"problem", name},
-                         {"runs", o.runs},
-                         {"solved", solved},
-                         {"median_ms", percentile(ms, 0.5)},
-                         {"p95_ms", percentile(ms, 0.95)},
-                         {"length", length},
-                         {"roadmap_vertices", graph.vertexCount()},
-                         {"roadmap_build_s", build_s},
-                         {"ompl_planner", planner},
-                         {"ompl_runs", o.ompl_runs},
-                         {"ompl_solved", ompl_solved},
-                         {"ompl_median_s", ompl_median},
-                         {"ompl_budget_s", o.ompl_time_s},
-                         {"ratio", o.ompl_runs ? ompl_median / ours_s : 0.0},
-                         {"ratio_is_lower_bound", bound}};
-      rows.push_back(row);
+      const double ratio = o.ompl_runs ? ompl_median / ours_s : 0.0;
+      rows.push_back({{"problem", name},
+                      {"runs", o.runs},
+                      {"solved", ours.solved},
+                      {"median_ms", percentile(ours.ms, 0.5)},
+                      {"p95_ms", percentile(ours.ms, 0.95)},
+                      {"length", ours.length},
+                      {"roadmap_vertices", graph.vertexCount()},
+                      {"roadmap_build_s", rm.build_s},
+                      {"ompl_planner", planner},
+                      {"ompl_runs", o.ompl_runs},
+                      {"ompl_solved", ompl_solved},
+                      {"ompl_median_s", ompl_median},
+                      {"ompl_budget_s", o.ompl_time_s},
+                      {"ratio", ratio},
+                      {"ratio_is_lower_bound", bound}});
       if (!o.json)
-        std::printf("%-16s %6d %7d %11.3f %11.3f %9.4f | %-11s %5d %7d %10.2f %9s%.0f\n", name.c_str(), o.runs, solved,
-                    percentile(ms, 0.5), percentile(ms, 0.95), length, planner.c_str(), o.ompl_runs, ompl_solved,
-                    ompl_median, bound ? ">" : "", o.ompl_runs ? ompl_median / ours_s : 0.0);
+        std::printf("%-16s %6d %7d %11.3f %11.3f %9.4f | %-11s %5d %7d %10.2f %9s%.0f\n", name.c_str(), o.runs,
+                    ours.solved, percentile(ours.ms, 0.5), percentile(ours.ms, 0.95), ours.length, planner.c_str(),
+                    o.ompl_runs, ompl_solved, ompl_median, bound ? ">" : "", ratio);
       std::fflush(stdout);
     }
   }

@@ -2,11 +2,14 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
-#include "app/object_query.hpp"
 #include "regrip/core/error.hpp"
+#include "regrip/object_planning/object_query.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
+#include "regrip/roadmap/store.hpp"
+#include "regrip/scene/scene.hpp"
 
 namespace regrip::app {
 
@@ -20,24 +23,6 @@ nlohmann::json pathToJson(const std::vector<Configuration>& path) {
   for (const auto& X : path)
     j.push_back({{"p", {X.p.x(), X.p.y(), X.p.z()}}, {"q", {X.q.w(), X.q.x(), X.q.y(), X.q.z()}}});
   return j;
-}
-
-ObjectQueryResult runObjectQuery(const ProblemWorlds& worlds, const scene::Problem& problem, roadmap::Graph& graph,
-                                 const object_planning::LazyPlannerParams& params, bool shortcut) {
-  const auto t0 = Clock::now();
-  const object_planning::WorldOracle roadmapOracle(worlds.obstacles), queryOracle(worlds.full);
-  const object_planning::LazyPlanner planner(params);
-  ObjectQueryResult r;
-  r.plan = planner.plan(graph, roadmapOracle, queryOracle, problem.start, problem.goal);
-  r.path = r.plan.path;
-  if (r.plan.solved() && shortcut) {
-    const auto t = Clock::now();
-    r.path = object_planning::shortcutPath(worlds.full, r.path);
-    r.shortcut_s = since(t);
-  }
-  r.length = object_planning::pathLength(worlds.full.metric(), r.path);
-  r.total_s = since(t0);
-  return r;
 }
 
 namespace {
@@ -55,14 +40,15 @@ int planObject(const PlanObjectOptions& o) {
   const scene::Problem& problem = pz.problems.get(o.problem);
   scene::validateProblem(pz, problem);
   auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
-  roadmap::Graph graph = store.loadGraph(pz.scene.world().metric());
+  const roadmap::Graph graph = store.loadGraph(pz.scene.world().metric());
+  roadmap::LearnedCosts costs = store.loadCosts();
   const double load_s = since(t0);
   auto t = Clock::now();
-  const ProblemWorlds worlds(pz, problem);
+  const object_planning::ProblemWorlds worlds(pz, problem);
   const double setup_s = since(t);
   roadmap::seedOmpl(o.seed);
-  const auto r = runObjectQuery(worlds, problem, graph, o.params, o.shortcut);
-  if (o.learn) store.saveCosts(graph);  // paper Table II: costs persist across runs
+  const auto r = object_planning::runObjectQuery(worlds, problem, graph, costs, o.params, o.shortcut);
+  if (o.learn) store.saveCosts(costs);  // paper Table II: costs persist across runs
   const auto& s = r.plan.stats;
   const nlohmann::json timings{{"load", load_s},           {"setup", setup_s},      {"connect", s.connect_s}, {"search", s.search_s},
                                {"validate", s.validate_s}, {"shortcut", r.shortcut_s}, {"query", r.total_s}};

@@ -1,7 +1,7 @@
 #include "regrip/object_planning/lazy_planner.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -53,28 +53,22 @@ double WorldOracle::firstInvalidFraction(const Configuration& a, const Configura
   return std::min(1.0, t + 1.0 / n);
 }
 
-double pathLength(const Metric& metric, const std::vector<Configuration>& path) {
-  double L = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) L += metric(path[i - 1], path[i]);
-  return L;
-}
-
 LazyPlanner::LazyPlanner(LazyPlannerParams params) : params_(params) { params_.validate(); }
 
-void LazyPlanner::bump(roadmap::Graph& graph, const Configuration& y, double sign,
+void LazyPlanner::bump(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const Configuration& y, double sign,
                        const std::vector<roadmap::EdgeId>* edges) const {
+  REGRIP_CHECK(costs.fits(graph), "learned costs must have one entry per vertex and edge of the graph");
   // The paper applies the bump to every vertex (its roadmap is small); so do we:
   // a few thousand metric evaluations cost microseconds.
   const double r = params_.bump_radius;
   for (VertexId x = 0; x < graph.vertexCount(); ++x) {
     const double d = graph.metric()(graph.vertex(x), y) / r;
-    const double c = graph.cost(x) + sign * params_.bump_height / (1.0 + d * d);
-    graph.setCost(x, std::max(0.0, c));
+    costs.vertex[x] = std::max(0.0, costs.vertex[x] + sign * params_.bump_height / (1.0 + d * d));
   }
   auto bumpEdge = [&](roadmap::EdgeId e) {
     const auto& E = graph.edge(e);
     const double d = graph.metric()(interpolate(graph.vertex(E.a), graph.vertex(E.b), 0.5), y) / r;
-    graph.setEdgeCost(e, std::max(0.0, E.cost + sign * params_.bump_height / (1.0 + d * d)));
+    costs.edge[e] = std::max(0.0, costs.edge[e] + sign * params_.bump_height / (1.0 + d * d));
   };
   if (edges)
     for (roadmap::EdgeId e : *edges) bumpEdge(e);
@@ -82,66 +76,131 @@ void LazyPlanner::bump(roadmap::Graph& graph, const Configuration& y, double sig
     for (roadmap::EdgeId e = 0; e < graph.edgeCount(); ++e) bumpEdge(e);
 }
 
-ObjectPlan LazyPlanner::plan(roadmap::Graph& graph, const ValidityOracle& oracle, const ValidityOracle& query_oracle,
-                             const Configuration& start, const Configuration& goal) const {
-  ObjectPlan out;
-  const Metric& m = graph.metric();
-  const int n = graph.vertexCount();
-  const VertexId S = n, G = n + 1;  // the query's own vertices
-  auto t = Clock::now();
+namespace {
 
-  // Join start and goal to their nearest vertices by straight edges checked now,
-  // against the full environment (they are new; a failure here is the fixed
-  // object's doing, so it teaches no costs). Nearest first; an endpoint that is a
-  // roadmap vertex uses it; joining stops after `connect_enough` valid edges.
-  roadmap::SearchGraph sg{graph, {start, goal}, {}};
+/// One query's working state: the roadmap plus the query's start S and goal G as
+/// extra search vertices, and the per-query validity flags (paper: "after the
+/// planner terminates, all validity flags are reset" -- they die with the query).
+struct Query {
+  Query(const roadmap::Graph& g, const Configuration& start, const Configuration& goal)
+      : graph(g), sg{g, {start, goal}, {}}, S(g.vertexCount()), G(g.vertexCount() + 1),
+        vflag(g.vertexCount() + 2, kUnknown), eflag(g.edgeCount(), kUnknown) {
+    vflag[S] = vflag[G] = kValid;
+  }
+  bool touches(VertexId v) const {
+    return std::any_of(sg.extra_edges.begin(), sg.extra_edges.end(),
+                       [v](const auto& e) { return e.a == v || e.b == v; });
+  }
+  const roadmap::Graph& graph;
+  roadmap::SearchGraph sg;
+  const VertexId S, G;
+  std::vector<char> vflag, eflag;
+};
+
+/// Joins start and goal to their nearest vertices by straight edges checked now,
+/// against the full environment (they are new; a failure here is the fixed
+/// object's doing, so it teaches no costs). Nearest first; an endpoint that is a
+/// roadmap vertex uses it; joining stops after `connect_enough` valid edges.
+void joinEndpoints(Query& q, const LazyPlannerParams& p, const ValidityOracle& oracle, ObjectPlanStats& stats) {
+  const Metric& m = q.graph.metric();
   auto join = [&](VertexId self, const Configuration& X) {
     int joined = 0;
-    for (VertexId v : graph.nearestK(X, params_.connect_k)) {
-      const double d = m(X, graph.vertex(v));
-      if (d > params_.connect_radius || joined >= params_.connect_enough) break;
-      ++out.stats.edges_checked;
-      if (d < 1e-12 ? query_oracle.stateValid(X) : query_oracle.motionValid(X, graph.vertex(v))) {
-        sg.extra_edges.push_back({self, v, d});
+    for (VertexId v : q.graph.nearestK(X, p.connect_k)) {
+      const double d = m(X, q.graph.vertex(v));
+      if (d > p.connect_radius || joined >= p.connect_enough) break;
+      ++stats.edges_checked;
+      if (d < 1e-12 ? oracle.stateValid(X) : oracle.motionValid(X, q.graph.vertex(v))) {
+        q.sg.extra_edges.push_back({self, v, d});
         ++joined;
         if (d < 1e-12) break;
       }
     }
   };
-  join(S, start);
-  join(G, goal);
-  if (m(start, goal) <= params_.connect_radius) {
-    ++out.stats.edges_checked;
-    if (query_oracle.motionValid(start, goal)) sg.extra_edges.push_back({S, G, m(start, goal)});
+  const Configuration &start = q.sg.extra_vertices[0], &goal = q.sg.extra_vertices[1];
+  join(q.S, start);
+  join(q.G, goal);
+  if (m(start, goal) <= p.connect_radius) {
+    ++stats.edges_checked;
+    if (oracle.motionValid(start, goal)) q.sg.extra_edges.push_back({q.S, q.G, m(start, goal)});
   }
+}
+
+/// Checks a candidate's unknown vertices, then (all of them valid) its unknown
+/// edges up to the first invalid one, flagging what it checked and bumping the
+/// costs around every invalid configuration found. True when all is valid.
+bool validateCandidate(Query& q, const roadmap::SearchResult& cand, const LazyPlanner& planner,
+                       roadmap::LearnedCosts& costs, const ValidityOracle& oracle, ObjectPlanStats& stats) {
+  const roadmap::Graph& graph = q.graph;
+  bool ok = true;
+  // Vertices first: a state check is far cheaper than a motion check.
+  for (VertexId v : cand.vertices) {
+    if (q.vflag[v] != kUnknown) continue;
+    ++stats.vertices_checked;
+    if (oracle.stateValid(graph.vertex(v))) {
+      q.vflag[v] = kValid;
+    } else {
+      q.vflag[v] = kInvalid;
+      ++stats.invalid_vertices;
+      ++stats.bumps;
+      planner.bump(graph, costs, graph.vertex(v), +1.0);
+      ok = false;
+    }
+  }
+  if (!ok) return false;
+  for (const int e : cand.edges) {
+    if (e < 0 || q.eflag[e] != kUnknown) continue;  // the query's edges were checked when made
+    ++stats.edges_checked;
+    const Configuration& A = graph.vertex(graph.edge(e).a);
+    const Configuration& B = graph.vertex(graph.edge(e).b);
+    if (oracle.motionValid(A, B)) {
+      q.eflag[e] = kValid;
+      continue;
+    }
+    q.eflag[e] = kInvalid;
+    ++stats.invalid_edges;
+    ++stats.bumps;
+    // "Some configuration y in a plan candidate" (III-C): the first invalid one.
+    planner.bump(graph, costs, interpolate(A, B, oracle.firstInvalidFraction(A, B)), +1.0);
+    return false;  // re-plan at once: the rest of this candidate may never be needed
+  }
+  return true;
+}
+
+}  // namespace
+
+ObjectPlan LazyPlanner::plan(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const ValidityOracle& oracle,
+                             const ValidityOracle& query_oracle, const Configuration& start,
+                             const Configuration& goal) const {
+  REGRIP_CHECK(costs.fits(graph), "learned costs must have one entry per vertex and edge of the graph");
+  ObjectPlan out;
+  Query q(graph, start, goal);
+  auto t = Clock::now();
+  joinEndpoints(q, params_, query_oracle, out.stats);
   out.stats.connect_s = since(t);
-  auto touches = [&](VertexId v) {
-    return std::any_of(sg.extra_edges.begin(), sg.extra_edges.end(), [v](const auto& e) { return e.a == v || e.b == v; });
-  };
-  if (!touches(S)) {
+  if (!q.touches(q.S)) {
     out.status = ObjectPlanStatus::kStartNotConnected;
     return out;
   }
-  if (!touches(G)) {
+  if (!q.touches(q.G)) {
     out.status = ObjectPlanStatus::kGoalNotConnected;
     return out;
   }
 
-  // Per-query validity flags (paper: "after the planner terminates, all validity
-  // flags are reset" -- they simply die with the query).
-  std::vector<char> vflag(n + 2, kUnknown), eflag(graph.edgeCount(), kUnknown);
-  vflag[S] = vflag[G] = kValid;
+  // w(a, b) = length + cost_weight * ((c(a) + c(b)) / 2 + edge cost); the query's
+  // own vertices and edges cost nothing. Read at every relaxation, so a bump
+  // between candidates steers the next search.
+  const int n = graph.vertexCount();
   const double w = params_.cost_weight;
-  auto cost = [&](VertexId v) { return v < n ? graph.cost(v) : 0.0; };
+  auto cost = [&](VertexId v) { return v < n ? costs.vertex[v] : 0.0; };
   const roadmap::WeightFn weight = [&](int e, VertexId a, VertexId b, double len) {
-    if (e >= 0 && eflag[e] == kInvalid) return std::numeric_limits<double>::infinity();
-    return len + w * (0.5 * (cost(a) + cost(b)) + (e >= 0 ? graph.edge(e).cost : 0.0));
+    if (e >= 0 && q.eflag[e] == kInvalid) return std::numeric_limits<double>::infinity();
+    return len + w * (0.5 * (cost(a) + cost(b)) + (e >= 0 ? costs.edge[e] : 0.0));
   };
-  const roadmap::VertexOkFn vertexOk = [&](VertexId v) { return vflag[v] != kInvalid; };
+  const roadmap::VertexOkFn vertexOk = [&](VertexId v) { return q.vflag[v] != kInvalid; };
 
   for (int c = 0; c < params_.max_candidates; ++c) {
     t = Clock::now();
-    const auto cand = roadmap::astar(sg, S, G, weight, vertexOk);
+    const auto cand = roadmap::astar(q.sg, q.S, q.G, weight, vertexOk);
     out.stats.search_s += since(t);
     if (!cand.found) {
       out.status = ObjectPlanStatus::kNoPath;
@@ -149,53 +208,21 @@ ObjectPlan LazyPlanner::plan(roadmap::Graph& graph, const ValidityOracle& oracle
     }
     ++out.stats.candidates;
     t = Clock::now();
-    bool ok = true;
-    // Vertices first: a state check is far cheaper than a motion check.
-    for (VertexId v : cand.vertices) {
-      if (vflag[v] != kUnknown) continue;
-      ++out.stats.vertices_checked;
-      if (oracle.stateValid(graph.vertex(v))) {
-        vflag[v] = kValid;
-      } else {
-        vflag[v] = kInvalid;
-        ++out.stats.invalid_vertices;
-        ++out.stats.bumps;
-        bump(graph, graph.vertex(v), +1.0);
-        ok = false;
-      }
-    }
-    if (ok)
-      for (std::size_t k = 0; k < cand.edges.size(); ++k) {
-        const int e = cand.edges[k];
-        if (e < 0 || eflag[e] != kUnknown) continue;  // the query's edges were checked when made
-        ++out.stats.edges_checked;
-        const Configuration& A = graph.vertex(graph.edge(e).a);
-        const Configuration& B = graph.vertex(graph.edge(e).b);
-        if (oracle.motionValid(A, B)) {
-          eflag[e] = kValid;
-        } else {
-          eflag[e] = kInvalid;
-          ++out.stats.invalid_edges;
-          ++out.stats.bumps;
-          bump(graph, interpolate(A, B, oracle.firstInvalidFraction(A, B)), +1.0);
-          ok = false;
-          break;  // re-plan at once: the rest of this candidate may never be needed
-        }
-      }
+    const bool ok = validateCandidate(q, cand, *this, costs, oracle, out.stats);
     out.stats.validate_s += since(t);
     if (!ok) continue;
 
     out.status = ObjectPlanStatus::kSolved;
     for (VertexId v : cand.vertices) {
-      out.path.push_back(sg.position(v));
+      out.path.push_back(q.sg.position(v));
       if (v < n) out.vertices.push_back(v);
     }
-    out.length = pathLength(m, out.path);
+    out.length = pathLength(graph.metric(), out.path);
     if (params_.unbump_on_success) {
       std::vector<roadmap::EdgeId> used;
       for (int e : cand.edges)
         if (e >= 0) used.push_back(e);
-      for (VertexId v : out.vertices) bump(graph, graph.vertex(v), -1.0, &used);
+      for (VertexId v : out.vertices) bump(graph, costs, graph.vertex(v), -1.0, &used);
     }
     return out;
   }

@@ -7,20 +7,19 @@
 
 namespace regrip::roadmap {
 
-VertexId Graph::addVertex(const Configuration& X, double cost) {
+VertexId Graph::addVertex(const Configuration& X) {
   REGRIP_CHECK(X.isValid(1e-6), "vertex configuration must be finite with a unit quaternion");
   vertices_.push_back(X);
-  costs_.push_back(cost);
   adjacency_.emplace_back();
   return VertexId(vertices_.size() - 1);
 }
 
-EdgeId Graph::addEdge(VertexId a, VertexId b, double cost) {
+EdgeId Graph::addEdge(VertexId a, VertexId b) {
   REGRIP_CHECK(a != b, "no self loops");
   REGRIP_CHECK(a >= 0 && b >= 0 && a < vertexCount() && b < vertexCount(), "edge endpoints must exist");
   if (auto e = findEdge(a, b)) return *e;
   const EdgeId e = EdgeId(edges_.size());
-  edges_.push_back({a, b, metric_(vertices_[a], vertices_[b]), cost});
+  edges_.push_back({a, b, metric_(vertices_[a], vertices_[b])});
   adjacency_[a].push_back({b, e});
   adjacency_[b].push_back({a, e});
   return e;

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <set>
 #include <stdexcept>
@@ -13,21 +14,38 @@ namespace regrip::roadmap {
 
 namespace {
 
-// Schema, version 1. Ids are the graph's dense indices.
+// Schema, version 2 (docs/formats.md). Ids are the graph's dense indices. The
+// learned costs have their own table (version 1 kept them as columns of vertices
+// and edges): the roadmap's geometry and what planning learned on it are apart.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS vertices(
   id INTEGER PRIMARY KEY, px REAL NOT NULL, py REAL NOT NULL, pz REAL NOT NULL,
   qw REAL NOT NULL, qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL,
-  cost REAL NOT NULL DEFAULT 0,
   zones_stale INTEGER NOT NULL DEFAULT 1);
 CREATE TABLE IF NOT EXISTS edges(
   id INTEGER PRIMARY KEY, a INTEGER NOT NULL REFERENCES vertices(id),
-  b INTEGER NOT NULL REFERENCES vertices(id), length REAL NOT NULL,
-  cost REAL NOT NULL DEFAULT 0);
+  b INTEGER NOT NULL REFERENCES vertices(id), length REAL NOT NULL);
 CREATE TABLE IF NOT EXISTS zones(
   vertex INTEGER NOT NULL REFERENCES vertices(id), arm INTEGER NOT NULL, grasp INTEGER NOT NULL,
   length REAL NOT NULL, PRIMARY KEY(vertex, arm, grasp));
+CREATE TABLE IF NOT EXISTS costs(
+  kind TEXT NOT NULL CHECK(kind IN ('vertex', 'edge')), id INTEGER NOT NULL, cost REAL NOT NULL,
+  PRIMARY KEY(kind, id));
+)sql";
+
+// Version 1 -> 2, in place: the cost columns move into the costs table (only the
+// non-zero ones: a missing row means 0), the columns go. SQLite's DDL is
+// transactional, so the caller runs this in one transaction with the version bump.
+constexpr const char* kMigrate1To2 = R"sql(
+CREATE TABLE costs(
+  kind TEXT NOT NULL CHECK(kind IN ('vertex', 'edge')), id INTEGER NOT NULL, cost REAL NOT NULL,
+  PRIMARY KEY(kind, id));
+INSERT INTO costs(kind, id, cost) SELECT 'vertex', id, cost FROM vertices WHERE cost != 0;
+INSERT INTO costs(kind, id, cost) SELECT 'edge', id, cost FROM edges WHERE cost != 0;
+ALTER TABLE vertices DROP COLUMN cost;
+ALTER TABLE edges DROP COLUMN cost;
+UPDATE meta SET value = '2' WHERE key = 'format_version';
 )sql";
 
 /// A prepared statement that finalizes itself.
@@ -148,7 +166,14 @@ RoadmapStore RoadmapStore::openForReading(const std::filesystem::path& file) {
     throw InputError(file.string(), "", "not a regrip roadmap store (not an SQLite database)");
   }
   if (!hasMeta) throw InputError(file.string(), "", "not a regrip roadmap store (no meta table)");
-  const std::string v = s.metadata("format_version");
+  std::string v = s.metadata("format_version");
+  if (v == "1") {
+    // Migrate in place, in one transaction: a crash leaves the version-1 store as it was.
+    Transaction t(s.db_, file.string());
+    exec(s.db_, kMigrate1To2, file.string());
+    t.commit();
+    v = s.metadata("format_version");
+  }
   if (v != std::to_string(kFormatVersion))
     throw InputError(file.string(), "format_version",
                      "roadmap store of format version " + (v.empty() ? std::string("(none)") : v) +
@@ -186,51 +211,52 @@ RoadmapStore RoadmapStore::open(const std::filesystem::path& file, const std::st
 
 Graph RoadmapStore::loadGraph(const Metric& metric) const {
   Graph g(metric);
-  Stmt v(db_, "SELECT id, px, py, pz, qw, qx, qy, qz, cost FROM vertices ORDER BY id", file_.string());
+  Stmt v(db_, "SELECT id, px, py, pz, qw, qx, qy, qz FROM vertices ORDER BY id", file_.string());
   while (v.step()) {
     if (v.integer(0) != g.vertexCount())
       throw InputError(file_.string(), "vertices", "vertex ids are not dense (corrupt store)");
-    const Configuration X({v.real(1), v.real(2), v.real(3)}, Eigen::Quaterniond(v.real(4), v.real(5), v.real(6), v.real(7)));
-    if (!X.isValid(1e-9)) throw InputError(file_.string(), "vertices", "vertex " + std::to_string(v.integer(0)) + " is not a valid pose");
-    g.addVertex(X, v.real(8));
+    const Configuration X({v.real(1), v.real(2), v.real(3)},
+                          Eigen::Quaterniond(v.real(4), v.real(5), v.real(6), v.real(7)));
+    if (!X.isValid(1e-9))
+      throw InputError(file_.string(), "vertices", "vertex " + std::to_string(v.integer(0)) + " is not a valid pose");
+    g.addVertex(X);
   }
-  Stmt e(db_, "SELECT id, a, b, cost FROM edges ORDER BY id", file_.string());
+  Stmt e(db_, "SELECT id, a, b FROM edges ORDER BY id", file_.string());
   while (e.step()) {
     const long long a = e.integer(1), b = e.integer(2);
     if (e.integer(0) != g.edgeCount() || a < 0 || b < 0 || a >= g.vertexCount() || b >= g.vertexCount() || a == b)
-      throw InputError(file_.string(), "edges", "edge " + std::to_string(e.integer(0)) + " is malformed (corrupt store)");
-    g.addEdge(int(a), int(b), e.real(3));
+      throw InputError(file_.string(), "edges",
+                       "edge " + std::to_string(e.integer(0)) + " is malformed (corrupt store)");
+    g.addEdge(int(a), int(b));
   }
   return g;
 }
 
+namespace {
+std::pair<long long, long long> counts(sqlite3* db, const std::string& file) {
+  Stmt c(db, "SELECT (SELECT count(*) FROM vertices), (SELECT count(*) FROM edges)", file);
+  c.step();
+  return {c.integer(0), c.integer(1)};
+}
+}  // namespace
+
 void RoadmapStore::saveGraph(const Graph& g, const std::map<std::string, std::string>& metadata) {
   Transaction t(db_, file_.string());
-  long long nv = 0, ne = 0;
-  {
-    Stmt c(db_, "SELECT (SELECT count(*) FROM vertices), (SELECT count(*) FROM edges)", file_.string());
-    c.step();
-    nv = c.integer(0);
-    ne = c.integer(1);
-  }
+  const auto [nv, ne] = counts(db_, file_.string());
   REGRIP_CHECK(g.vertexCount() >= nv && g.edgeCount() >= ne, "a stored roadmap only grows");
-  Stmt iv(db_, "INSERT INTO vertices(id, px, py, pz, qw, qx, qy, qz, cost) VALUES(?,?,?,?,?,?,?,?,?)", file_.string());
+  Stmt iv(db_, "INSERT INTO vertices(id, px, py, pz, qw, qx, qy, qz) VALUES(?,?,?,?,?,?,?,?)", file_.string());
   for (VertexId v = VertexId(nv); v < g.vertexCount(); ++v) {
     const auto& X = g.vertex(v);
     iv.bind(1, v).bind(2, X.p.x()).bind(3, X.p.y()).bind(4, X.p.z());
-    iv.bind(5, X.q.w()).bind(6, X.q.x()).bind(7, X.q.y()).bind(8, X.q.z()).bind(9, g.cost(v)).run();
+    iv.bind(5, X.q.w()).bind(6, X.q.x()).bind(7, X.q.y()).bind(8, X.q.z()).run();
   }
-  Stmt ie(db_, "INSERT INTO edges(id, a, b, length, cost) VALUES(?,?,?,?,?)", file_.string());
+  Stmt ie(db_, "INSERT INTO edges(id, a, b, length) VALUES(?,?,?,?)", file_.string());
   Stmt stale(db_, "UPDATE vertices SET zones_stale = 1 WHERE id IN (?, ?)", file_.string());
   for (EdgeId e = EdgeId(ne); e < g.edgeCount(); ++e) {
     const auto& E = g.edge(e);
-    ie.bind(1, e).bind(2, E.a).bind(3, E.b).bind(4, E.length).bind(5, E.cost).run();
+    ie.bind(1, e).bind(2, E.a).bind(3, E.b).bind(4, E.length).run();
     stale.bind(1, E.a).bind(2, E.b).run();  // z(x, g) is a minimum over x's edges
   }
-  Stmt uc(db_, "UPDATE vertices SET cost = ? WHERE id = ?", file_.string());
-  for (VertexId v = 0; v < VertexId(nv); ++v) uc.bind(1, g.cost(v)).bind(2, v).run();
-  Stmt uec(db_, "UPDATE edges SET cost = ? WHERE id = ?", file_.string());
-  for (EdgeId e = 0; e < EdgeId(ne); ++e) uec.bind(1, g.edge(e).cost).bind(2, e).run();
   Stmt um(db_, "INSERT INTO meta(key, value) VALUES(?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value",
           file_.string());
   for (const auto& [k, v] : metadata) {
@@ -240,19 +266,35 @@ void RoadmapStore::saveGraph(const Graph& g, const std::map<std::string, std::st
   t.commit();
 }
 
-void RoadmapStore::saveCosts(const std::vector<double>& costs) {
-  Transaction t(db_, file_.string());
-  Stmt uc(db_, "UPDATE vertices SET cost = ? WHERE id = ?", file_.string());
-  for (std::size_t v = 0; v < costs.size(); ++v) uc.bind(1, costs[v]).bind(2, int(v)).run();
-  t.commit();
+LearnedCosts RoadmapStore::loadCosts() const {
+  const auto [nv, ne] = counts(db_, file_.string());
+  LearnedCosts c{std::vector<double>(nv, 0.0), std::vector<double>(ne, 0.0)};
+  Stmt q(db_, "SELECT kind, id, cost FROM costs ORDER BY kind, id", file_.string());
+  while (q.step()) {
+    const std::string kind = q.text(0);
+    const long long id = q.integer(1);
+    const double cost = q.real(2);
+    auto& table = kind == "vertex" ? c.vertex : c.edge;
+    if (id < 0 || id >= (long long)table.size() || !std::isfinite(cost) || cost < 0)
+      throw InputError(file_.string(), "costs",
+                       kind + " cost " + std::to_string(id) + " is malformed (corrupt store; no such " + kind +
+                           ", or a negative or non-finite cost)");
+    table[id] = cost;
+  }
+  return c;
 }
 
-void RoadmapStore::saveCosts(const Graph& graph) {
+void RoadmapStore::saveCosts(const LearnedCosts& costs) {
   Transaction t(db_, file_.string());
-  Stmt uc(db_, "UPDATE vertices SET cost = ? WHERE id = ?", file_.string());
-  for (VertexId v = 0; v < graph.vertexCount(); ++v) uc.bind(1, graph.cost(v)).bind(2, v).run();
-  Stmt ue(db_, "UPDATE edges SET cost = ? WHERE id = ?", file_.string());
-  for (EdgeId e = 0; e < graph.edgeCount(); ++e) ue.bind(1, graph.edge(e).cost).bind(2, e).run();
+  const auto [nv, ne] = counts(db_, file_.string());
+  REGRIP_CHECK((long long)costs.vertex.size() <= nv && (long long)costs.edge.size() <= ne,
+               "learned costs of vertices or edges the store does not hold");
+  exec(db_, "DELETE FROM costs", file_.string());
+  Stmt ins(db_, "INSERT INTO costs(kind, id, cost) VALUES(?, ?, ?)", file_.string());
+  for (std::size_t v = 0; v < costs.vertex.size(); ++v)
+    if (costs.vertex[v] != 0) ins.bind(1, std::string("vertex")).bind(2, int(v)).bind(3, costs.vertex[v]).run();
+  for (std::size_t e = 0; e < costs.edge.size(); ++e)
+    if (costs.edge[e] != 0) ins.bind(1, std::string("edge")).bind(2, int(e)).bind(3, costs.edge[e]).run();
   t.commit();
 }
 

@@ -5,7 +5,7 @@
 
 #include "regrip/core/interpolation.hpp"
 #include "regrip/object_planning/lazy_planner.hpp"
-#include "regrip/roadmap/grow.hpp"
+#include "regrip/roadmap/grow_session.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
 #include "regrip/scene/keyframes.hpp"
 #include "regrip/scene/ring_card.hpp"
@@ -28,9 +28,13 @@ class RingCardSolve : public ::testing::Test {
     const auto world = puzzle_->scene.world();
     graph_ = new roadmap::Graph(world.metric());
     roadmap::seedOmpl(1);
-    roadmap::RoadmapGrower grower(world, roadmap::GrowParams{});
-    for (const auto& c : scene::loadQueries(scene::bundledPuzzleDir() / "queries.yaml"))
-      for (std::size_t k = 0; k + 1 < c.frames.size(); ++k) grower.grow(*graph_, c.frames[k], c.frames[k + 1]);
+    roadmap::growRoadmap(world, roadmap::GrowParams{}, *graph_, shippedQueries());
+  }
+  static roadmap::GrowQueries shippedQueries() {
+    roadmap::GrowQueries q;
+    q.file = (scene::bundledPuzzleDir() / "queries.yaml").string();
+    q.chains = scene::loadQueries(q.file);
+    return q;
   }
   static void TearDownTestSuite() {
     delete graph_;
@@ -62,10 +66,10 @@ TEST_F(RingCardSolve, RoadmapEdgesAreValidAgainstTheFixedObject) {
 
 TEST_F(RingCardSolve, EveryBundledProblemIsSolvedAndThePathChecksOut) {
   for (const auto& p : puzzle_->problems.problems) {
-    roadmap::Graph g = *graph_;  // fresh costs for each problem
+    roadmap::LearnedCosts costs = roadmap::LearnedCosts::zeros(*graph_);  // fresh costs for each problem
     const auto world = puzzle_->worldFor(p);
     const WorldOracle oracle(world);
-    const auto plan = LazyPlanner().plan(g, oracle, p.start, p.goal);
+    const auto plan = LazyPlanner().plan(*graph_, costs, oracle, p.start, p.goal);
     ASSERT_TRUE(plan.solved()) << p.name << ": " << toString(plan.status);
     EXPECT_EQ(world.metric()(plan.path.front(), p.start), 0.0);
     EXPECT_EQ(world.metric()(plan.path.back(), p.goal), 0.0);
@@ -77,26 +81,24 @@ TEST_F(RingCardSolve, EveryBundledProblemIsSolvedAndThePathChecksOut) {
 }
 
 TEST_F(RingCardSolve, TheObstacleProblemFindsTheObstacleLazily) {
-  roadmap::Graph g = *graph_;
+  auto costs = roadmap::LearnedCosts::zeros(*graph_);
   const auto& p = puzzle_->problems.get("change_obstacle");
   const auto world = puzzle_->worldFor(p);
-  const auto plan = LazyPlanner().plan(g, WorldOracle(world), p.start, p.goal);
+  const auto plan = LazyPlanner().plan(*graph_, costs, WorldOracle(world), p.start, p.goal);
   ASSERT_TRUE(plan.solved());
   EXPECT_GE(plan.stats.candidates, 2);  // the first candidate goes over the card, into the block
   EXPECT_GE(plan.stats.invalid_edges + plan.stats.invalid_vertices, 1);
   // And without the block the plain change is shorter.
-  roadmap::Graph g2 = *graph_;
+  auto fresh = roadmap::LearnedCosts::zeros(*graph_);
   const auto& c = puzzle_->problems.get("change");
-  const auto plain = LazyPlanner().plan(g2, WorldOracle(puzzle_->worldFor(c)), c.start, c.goal);
+  const auto plain = LazyPlanner().plan(*graph_, fresh, WorldOracle(puzzle_->worldFor(c)), c.start, c.goal);
   EXPECT_LT(plain.length, plan.length);
 }
 
 TEST_F(RingCardSolve, GrowingIsDeterministic) {
   const auto world = puzzle_->scene.world();
   roadmap::Graph again(world.metric());
-  roadmap::RoadmapGrower grower(world, roadmap::GrowParams{});
-  for (const auto& c : scene::loadQueries(scene::bundledPuzzleDir() / "queries.yaml"))
-    for (std::size_t k = 0; k + 1 < c.frames.size(); ++k) grower.grow(again, c.frames[k], c.frames[k + 1]);
+  roadmap::growRoadmap(world, roadmap::GrowParams{}, again, shippedQueries());
   ASSERT_EQ(again.vertexCount(), graph_->vertexCount());
   ASSERT_EQ(again.edgeCount(), graph_->edgeCount());
   for (int v = 0; v < again.vertexCount(); ++v) EXPECT_EQ(again.vertex(v).p, graph_->vertex(v).p);

@@ -99,6 +99,39 @@ TEST_F(Grow, InvalidEndpointIsRefused) {
   EXPECT_EQ(graph_.vertexCount(), 0);
 }
 
+// The useful-cycle rule applied to the query itself (roadmap/grow.hpp): q_start
+// and q_goal, 0.2 apart, are each near one vertex only (v1, v2; radius 0.1), so
+// neither the visibility rule (one component) nor ULoop (two near vertices
+// needed) adds them. The roadmap joins v1 and v2 by a detour of
+// 0.49 + 0.2 + 0.49 = 1.18 > K * 0.2 = 0.4, and the straight motion is valid:
+// the query's endpoints and their edge are added. With a direct v1-v2 edge the
+// roadmap's way is 0.01 + 0.2 + 0.01 = 0.22 <= 0.4: nothing is added.
+TEST_F(Grow, QueryThatShortensADetourAddsItsEdge) {
+  const auto v1 = graph_.addVertex(at(0, 0.01)), v2 = graph_.addVertex(at(0.2, 0.01));
+  const auto u1 = graph_.addVertex(at(0, 0.5)), u2 = graph_.addVertex(at(0.2, 0.5));
+  graph_.addEdge(v1, u1);
+  graph_.addEdge(u1, u2);
+  graph_.addEdge(u2, v2);
+  Graph direct = graph_;
+  direct.addEdge(v1, v2);
+  RoadmapGrower g(world_, params_);
+  ASSERT_FALSE(g.usefulCycle(graph_, at(0, 0)));
+  ASSERT_FALSE(g.usefulCycle(graph_, at(0.2, 0)));
+  const auto r = g.grow(graph_, at(0, 0), at(0.2, 0));
+  EXPECT_EQ(r.how, "useful cycle");
+  EXPECT_FALSE(r.endpoints_added);  // not by step 2: by the query-level rule
+  EXPECT_TRUE(r.connected);
+  ASSERT_EQ(graph_.vertexCount(), 6);
+  EXPECT_TRUE(graph_.findEdge(4, 5).has_value());  // q_start - q_goal
+  EXPECT_TRUE(graph_.findEdge(4, v1).has_value());
+  EXPECT_TRUE(graph_.findEdge(5, v2).has_value());
+
+  const auto again = g.grow(direct, at(0, 0), at(0.2, 0));
+  EXPECT_EQ(again.how, "already connected");
+  EXPECT_EQ(direct.vertexCount(), 4);
+  EXPECT_EQ(direct.edgeCount(), 4);
+}
+
 TEST(Graph, NearestAndComponents) {
   Graph g(Metric(1.0));
   for (int i = 0; i < 10; ++i) g.addVertex(at(0.1 * i, 0));

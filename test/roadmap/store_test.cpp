@@ -6,6 +6,7 @@
 
 #include "regrip/core/error.hpp"
 #include "regrip/core/rng.hpp"
+#include "regrip/roadmap/learned_costs.hpp"
 #include "regrip/roadmap/store.hpp"
 
 namespace regrip::roadmap {
@@ -25,8 +26,8 @@ class Store : public ::testing::Test {
     Graph g(Metric(0.05));
     Rng rng(seed);
     for (int i = 0; i < n; ++i)
-      g.addVertex(rng.configuration(Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2)), rng.uniform01());
-    for (int i = 1; i < n; ++i) g.addEdge(i, rng.uniformInt(0, i - 1), rng.uniform01());
+      g.addVertex(rng.configuration(Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2)));
+    for (int i = 1; i < n; ++i) g.addEdge(i, rng.uniformInt(0, i - 1));
     return g;
   }
   void sql(const std::string& statement) {
@@ -51,13 +52,11 @@ TEST_F(Store, RoundTripIsExact) {
   for (int v = 0; v < g.vertexCount(); ++v) {
     EXPECT_EQ(back.vertex(v).p, g.vertex(v).p);  // bit for bit
     EXPECT_EQ(back.vertex(v).q.coeffs(), g.vertex(v).q.coeffs());
-    EXPECT_EQ(back.cost(v), g.cost(v));
   }
   for (int e = 0; e < g.edgeCount(); ++e) {
     EXPECT_EQ(back.edge(e).a, g.edge(e).a);
     EXPECT_EQ(back.edge(e).b, g.edge(e).b);
     EXPECT_EQ(back.edge(e).length, g.edge(e).length);
-    EXPECT_EQ(back.edge(e).cost, g.edge(e).cost);
   }
   EXPECT_EQ(s.metadata("seed"), "4");
   EXPECT_EQ(s.metadata("format_version"), std::to_string(RoadmapStore::kFormatVersion));
@@ -67,23 +66,77 @@ TEST_F(Store, GrowsIncrementallyAndSavesCosts) {
   Graph g = randomGraph(50, 1);
   auto s = RoadmapStore::open(file_, "h", true);
   s.saveGraph(g);
+  EXPECT_EQ(s.loadCosts().vertex, std::vector<double>(50, 0.0));  // nothing learned yet
+  EXPECT_EQ(s.loadCosts().edge, std::vector<double>(49, 0.0));
+  // Costs round-trip bit for bit, in their own table.
+  LearnedCosts c = LearnedCosts::zeros(g);
+  Rng rng(9);
+  for (double& x : c.vertex) x = rng.uniform01();
+  for (double& x : c.edge) x = rng.uniform01();
+  c.vertex[7] = 0.0;
+  s.saveCosts(c);
+  {
+    const LearnedCosts back = s.loadCosts();
+    EXPECT_EQ(back.vertex, c.vertex);
+    EXPECT_EQ(back.edge, c.edge);
+  }
+  // The graph grows: the new vertex and edge cost 0, the old costs stay.
   const auto v = g.addVertex(Configuration::identity());
   g.addEdge(v, 0);
-  g.setCost(3, 7.5);
   s.saveGraph(g);
-  Graph back = s.loadGraph(Metric(0.05));
-  EXPECT_EQ(back.vertexCount(), 51);
-  EXPECT_EQ(back.cost(3), 7.5);
-  std::vector<double> costs(51, 0.25);
-  s.saveCosts(costs);
-  EXPECT_EQ(s.loadGraph(Metric(0.05)).cost(50), 0.25);
-  g.setEdgeCost(10, 3.5);
-  g.setCost(50, 1.25);
-  s.saveCosts(g);
-  EXPECT_EQ(s.loadGraph(Metric(0.05)).edge(10).cost, 3.5);
-  EXPECT_EQ(s.loadGraph(Metric(0.05)).cost(50), 1.25);
+  EXPECT_EQ(s.loadGraph(Metric(0.05)).vertexCount(), 51);
+  LearnedCosts grown = s.loadCosts();
+  ASSERT_TRUE(grown.fits(g));
+  EXPECT_EQ(grown.vertex[50], 0.0);
+  EXPECT_EQ(grown.edge[49], 0.0);
+  EXPECT_EQ(grown.vertex[3], c.vertex[3]);
+  c.resizeFor(g);
+  EXPECT_EQ(grown.vertex, c.vertex);
+  // Saving replaces every cost.
+  s.saveCosts(LearnedCosts::zeros(g));
+  EXPECT_EQ(s.loadCosts().vertex, std::vector<double>(51, 0.0));
+  EXPECT_THROW(s.saveCosts(LearnedCosts::zeros(randomGraph(60, 1))), std::logic_error);  // costs of another roadmap
   EXPECT_THROW(s.saveGraph(randomGraph(10, 2)), std::logic_error);  // stores only grow
   EXPECT_EQ(s.loadGraph(Metric(0.05)).vertexCount(), 51);           // and the failed save changed nothing
+}
+
+// A store of format version 1 (costs as columns of vertices and edges, written
+// here by hand in that schema) is migrated in place on open: the costs move to
+// the costs table, the columns go, the version becomes 2, nothing else changes.
+TEST_F(Store, MigratesAVersionOneStoreInPlace) {
+  sql(R"sql(
+    CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+    CREATE TABLE vertices(id INTEGER PRIMARY KEY, px REAL NOT NULL, py REAL NOT NULL, pz REAL NOT NULL,
+      qw REAL NOT NULL, qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL,
+      cost REAL NOT NULL DEFAULT 0, zones_stale INTEGER NOT NULL DEFAULT 1);
+    CREATE TABLE edges(id INTEGER PRIMARY KEY, a INTEGER NOT NULL REFERENCES vertices(id),
+      b INTEGER NOT NULL REFERENCES vertices(id), length REAL NOT NULL, cost REAL NOT NULL DEFAULT 0);
+    CREATE TABLE zones(vertex INTEGER NOT NULL REFERENCES vertices(id), arm INTEGER NOT NULL,
+      grasp INTEGER NOT NULL, length REAL NOT NULL, PRIMARY KEY(vertex, arm, grasp));
+    INSERT INTO meta VALUES('format_version', '1'), ('scene_hash', 's'), ('seed', '5');
+    INSERT INTO vertices VALUES(0, 0, 0, 0, 1, 0, 0, 0, 0.25, 0), (1, 0.1, 0, 0, 1, 0, 0, 0, 0, 0),
+                               (2, 0.1, 0.1, 0, 1, 0, 0, 0, 1.5, 1);
+    INSERT INTO edges VALUES(0, 0, 1, 0.1, 0.75), (1, 1, 2, 0.1, 0);
+    INSERT INTO zones VALUES(0, 0, 3, 0.02);
+  )sql");
+  auto s = RoadmapStore::open(file_, "s", false);
+  EXPECT_EQ(s.metadata("format_version"), "2");
+  EXPECT_EQ(s.metadata("seed"), "5");
+  const Graph g = s.loadGraph(Metric(0.05));
+  ASSERT_EQ(g.vertexCount(), 3);
+  ASSERT_EQ(g.edgeCount(), 2);
+  EXPECT_EQ(g.vertex(2).p, Eigen::Vector3d(0.1, 0.1, 0));
+  EXPECT_EQ(g.edge(1).a, 1);
+  const LearnedCosts c = s.loadCosts();
+  EXPECT_EQ(c.vertex, (std::vector<double>{0.25, 0.0, 1.5}));
+  EXPECT_EQ(c.edge, (std::vector<double>{0.75, 0.0}));
+  EXPECT_EQ(s.loadZones().size(), 1u);
+  EXPECT_EQ(s.verticesNeedingZones(), (std::vector<VertexId>{2}));
+  // The store is now of version 2 for good: it reopens without migrating, and
+  // new costs go to the costs table.
+  s.saveCosts(LearnedCosts{{0, 0, 0}, {0, 2.0}});
+  auto again = RoadmapStore::open(file_, "s", false);
+  EXPECT_EQ(again.loadCosts().edge, (std::vector<double>{0.0, 2.0}));
 }
 
 TEST_F(Store, ZonesAndStaleVertices) {

@@ -27,7 +27,9 @@
 #include <vector>
 
 #include "regrip/collision/world.hpp"
+#include "regrip/core/path.hpp"
 #include "regrip/roadmap/graph.hpp"
+#include "regrip/roadmap/learned_costs.hpp"
 
 namespace regrip::object_planning {
 
@@ -96,22 +98,30 @@ class LazyPlanner {
   explicit LazyPlanner(LazyPlannerParams params = {});
 
   /// Plans start -> goal on `graph`, checking everything with `oracle`. Bumps and
-  /// unbumps the graph's vertex costs (persist them yourself for learning).
-  ObjectPlan plan(roadmap::Graph& graph, const ValidityOracle& oracle, const Configuration& start,
-                  const Configuration& goal) const {
-    return plan(graph, oracle, oracle, start, goal);
+  /// unbumps `costs` (persist them yourself for learning: RoadmapStore::saveCosts).
+  /// @throws std::logic_error when `costs` does not fit `graph` (LearnedCosts::fits).
+  ObjectPlan plan(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const ValidityOracle& oracle,
+                  const Configuration& start, const Configuration& goal) const {
+    return plan(graph, costs, oracle, oracle, start, goal);
   }
   /// The same, with roadmap vertices and edges checked by `roadmap_oracle` and the
   /// query's own edges (start and goal joined to the roadmap) by `query_oracle`.
   /// A roadmap grown against the scene's fixed objects (the store's scene hash
   /// guarantees which) needs only the problem's extra obstacles checked:
   /// Scene::obstacleWorld.
-  ObjectPlan plan(roadmap::Graph& graph, const ValidityOracle& roadmap_oracle, const ValidityOracle& query_oracle,
-                  const Configuration& start, const Configuration& goal) const;
+  ObjectPlan plan(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const ValidityOracle& roadmap_oracle,
+                  const ValidityOracle& query_oracle, const Configuration& start, const Configuration& goal) const;
 
-  /// c_b(x, y) added to every vertex x and, at its midpoint, to every edge -- or
-  /// only to the edges in `edges` when given (sign -1: the unbump, floored at 0).
-  void bump(roadmap::Graph& graph, const Configuration& y, double sign = +1.0,
+  /// The cost bump around a configuration y (paper section III-C):
+  /// c_b(x, y) = q / (1 + (d(x, y) / r)^2), q = bump_height, r = bump_radius,
+  /// added times `sign` to the cost of every vertex x of `graph` and, at the edge's
+  /// midpoint m, c_b(m, y) to every edge -- or only to the edges in `edges` when
+  /// given. sign = +1 bumps (an invalid configuration on a candidate here; a dead
+  /// end of the grasp sequence search, paper III-D), sign = -1 unbumps (a valid
+  /// candidate, a successful plan); a cost never goes below 0. Cost: one metric
+  /// evaluation per vertex and edge touched.
+  /// @throws std::logic_error when `costs` does not fit `graph`.
+  void bump(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const Configuration& y, double sign = +1.0,
             const std::vector<roadmap::EdgeId>* edges = nullptr) const;
 
   const LazyPlannerParams& params() const { return params_; }
@@ -119,9 +129,6 @@ class LazyPlanner {
  private:
   LazyPlannerParams params_;
 };
-
-/// Metric length of a piecewise-straight path.
-double pathLength(const Metric& metric, const std::vector<Configuration>& path);
 
 }  // namespace regrip::object_planning
 

@@ -1,8 +1,9 @@
 #pragma once
 // The object roadmap (paper section III-A): vertices are configurations of the
 // movable object, edges are straight motions (core/interpolation.hpp) checked valid
-// against the fixed object, weighted by their length under the Metric. Each vertex
-// carries a cost (paper section III-C) that learning raises and lowers.
+// against the fixed object, weighted by their length under the Metric. The graph
+// is geometry only: the costs learning raises and lowers (paper section III-C)
+// live apart, in roadmap/learned_costs.hpp, so a graph is read-only while planning.
 // Vertex and edge ids are dense indices, stable for the life of the graph
 // (vertices are never removed; the store keeps the same ids).
 #include <cstdint>
@@ -20,8 +21,7 @@ using EdgeId = int;
 
 struct Edge {
   VertexId a, b;
-  double length;     ///< metric length of the straight motion a -> b
-  double cost = 0;   ///< learned cost of the edge (see object_planning/lazy_planner.hpp)
+  double length;  ///< metric length of the straight motion a -> b
 };
 
 class Graph {
@@ -37,15 +37,11 @@ class Graph {
   const std::vector<Edge>& edges() const { return edges_; }
   /// (neighbour, edge id) pairs of v.
   const std::vector<std::pair<VertexId, EdgeId>>& neighbours(VertexId v) const { return adjacency_[v]; }
-  double cost(VertexId v) const { return costs_[v]; }
-  const std::vector<double>& costs() const { return costs_; }
-  void setCost(VertexId v, double c) { costs_[v] = c; }
-  void setEdgeCost(EdgeId e, double c) { edges_[e].cost = c; }
 
-  VertexId addVertex(const Configuration& X, double cost = 0.0);
+  VertexId addVertex(const Configuration& X);
   /// Adds the edge a-b (no check of validity; callers check). Returns the
   /// existing edge if a-b is already there. @throws std::logic_error if a == b.
-  EdgeId addEdge(VertexId a, VertexId b, double cost = 0.0);
+  EdgeId addEdge(VertexId a, VertexId b);
   std::optional<EdgeId> findEdge(VertexId a, VertexId b) const;
 
   /// Vertices within `radius` of X, nearest first (linear scan: roadmaps here
@@ -61,7 +57,6 @@ class Graph {
  private:
   Metric metric_;
   std::vector<Configuration> vertices_;
-  std::vector<double> costs_;
   std::vector<Edge> edges_;
   std::vector<std::vector<std::pair<VertexId, EdgeId>>> adjacency_;
 };

@@ -22,6 +22,9 @@
 // the straight motion is valid, q_start, q_goal and that edge are added ("useful
 // cycle"). Without it an operator's second route through a narrow passage would
 // be dropped as redundant -- and lost exactly when an obstacle blocks the first.
+//
+// Growing from a whole set of queries (keyframe chains, random queries): see
+// roadmap/grow_session.hpp.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -41,7 +44,8 @@ struct GrowParams {
   /// Collision checks one RunPlanner call may spend: a budget in checks, not in
   /// seconds, so the same seed grows the same roadmap on any machine.
   std::uint64_t planner_check_budget = 2'000'000;
-  std::uint64_t seed = 1;
+  // No seed here: RunPlanner draws from OMPL's process-wide generator, seeded once
+  // by the caller (roadmap::seedOmpl; see roadmap/grow_session.hpp, "Seeding").
 
   /// @throws InputError (field named) for a non-positive or non-finite value.
   void validate() const;

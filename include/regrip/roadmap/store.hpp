@@ -1,10 +1,13 @@
 #pragma once
-// The roadmap store: one SQLite file holding a roadmap (vertices, edges), its
-// vertex costs, its grasp zones and metadata (format version, the hash of the
-// scene it was built for, build parameters, seed, build time). Every update is one
-// transaction, so a crash or Ctrl-C mid-growth leaves the last committed roadmap
-// intact. A store of another format version, or built for another scene, is
-// refused with an InputError naming the file and the field.
+// The roadmap store: one SQLite file holding a roadmap (vertices, edges), the
+// costs learned on it (their own table, roadmap/learned_costs.hpp), its grasp
+// zones and metadata (format version, the hash of the scene it was built for,
+// build parameters, seed, build time); schema in docs/formats.md. Every update is
+// one transaction, so a crash or Ctrl-C mid-growth leaves the last committed
+// roadmap intact. A store of an unknown format version, or built for another
+// scene, is refused with an InputError naming the file and the field; a store of
+// version 1 (costs as columns of vertices and edges) is migrated in place on open,
+// in one transaction.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "regrip/roadmap/graph.hpp"
+#include "regrip/roadmap/learned_costs.hpp"
 
 struct sqlite3;
 
@@ -30,11 +34,12 @@ struct ZoneRecord {
 
 class RoadmapStore {
  public:
-  static constexpr int kFormatVersion = 1;
+  static constexpr int kFormatVersion = 2;
 
   /// Opens the store for the scene with `scene_hash`; creates it when missing and
-  /// `create` is true. @throws InputError when the file is not a regrip store, is of
-  /// another format version, or was built for another scene.
+  /// `create` is true. A version-1 store is migrated to version 2 first (lossless).
+  /// @throws InputError when the file is not a regrip store, is of another format
+  /// version, or was built for another scene.
   static RoadmapStore open(const std::filesystem::path& file, const std::string& scene_hash, bool create);
   /// Opens an existing store whatever its scene (for `roadmap info`).
   static RoadmapStore openForReading(const std::filesystem::path& file);
@@ -46,13 +51,16 @@ class RoadmapStore {
   const std::filesystem::path& file() const { return file_; }
   Graph loadGraph(const Metric& metric) const;
   /// Writes the vertices and edges of `graph` not yet in the store (ids must
-  /// extend the stored ones: graphs only grow) and all vertex costs, plus the given
-  /// metadata, in one transaction.
+  /// extend the stored ones: graphs only grow), plus the given metadata, in one
+  /// transaction. Learned costs are untouched (new vertices and edges cost 0).
   void saveGraph(const Graph& graph, const std::map<std::string, std::string>& metadata = {});
-  /// Overwrites all vertex costs (learning, paper Table II) in one transaction.
-  void saveCosts(const std::vector<double>& costs);
-  /// Overwrites all vertex and edge costs from `graph` in one transaction.
-  void saveCosts(const Graph& graph);
+  /// The learned costs, one entry per stored vertex and edge (0 where none was saved).
+  /// @throws InputError for a cost of a missing vertex or edge, or a negative one.
+  LearnedCosts loadCosts() const;
+  /// Replaces all learned costs (learning, paper Table II) in one transaction.
+  /// Entries past `costs`' size count as 0. @throws std::logic_error for costs of
+  /// vertices or edges the store does not hold.
+  void saveCosts(const LearnedCosts& costs);
 
   std::map<std::string, std::string> metadata() const;
   std::string metadata(const std::string& key, const std::string& fallback = "") const;

@@ -155,6 +155,7 @@ json roadmapJson(const scene::Scene& scene, const std::filesystem::path& file, c
     throw InputError(file.string(), "", "roadmap store not found (build one with `regrip roadmap build`)");
   const auto store = roadmap::RoadmapStore::open(file, scene.geometryHash(), false);
   const roadmap::Graph graph = store.loadGraph(Metric(scene.metric_length));
+  const roadmap::LearnedCosts learned = store.loadCosts();
   const int n = graph.vertexCount();
   std::vector<double> positions, orientations, costs;
   positions.reserve(3 * n);
@@ -165,7 +166,7 @@ json roadmapJson(const scene::Scene& scene, const std::filesystem::path& file, c
     const auto& X = graph.vertex(v);
     for (int k = 0; k < 3; ++k) positions.push_back(roundTo(X.p[k], kPositionStep));
     for (double c : {X.q.w(), X.q.x(), X.q.y(), X.q.z()}) orientations.push_back(roundTo(c, kQuaternionStep));
-    const double c = sixDigits(graph.cost(v));
+    const double c = sixDigits(learned.vertex[v]);
     costs.push_back(c);
     lo = v == 0 ? c : std::min(lo, c);
     hi = v == 0 ? c : std::max(hi, c);
