@@ -70,9 +70,11 @@ void benchOmpl(const BenchOmplOptions& o) {
         times.push_back(run.solved ? run.seconds : o.time_s);
         checks.push_back(double(run.state_checks));
         if (rec)
-          rec << nlohmann::json{{"bench", "ompl"},      {"planner", planner},     {"problem", name},
-                                {"run", r},             {"solved", run.solved},   {"seconds", run.seconds},
-                                {"budget_s", o.time_s}, {"collision_checks", run.state_checks}, {"seed", o.seed}}
+          rec << nlohmann::json{{"bench", "ompl"},      {"planner", planner},
+                                {"problem", name},      {"run", r},
+                                {"solved", run.solved}, {"seconds", run.seconds},
+                                {"budget_s", o.time_s}, {"collision_checks", run.state_checks},
+                                {"seed", o.seed}}
                      .dump()
               << "\n";
         if (!o.json)
@@ -80,14 +82,14 @@ void benchOmpl(const BenchOmplOptions& o) {
                        o.runs, run.solved ? "solved" : "not solved", run.seconds,
                        static_cast<unsigned long long>(run.state_checks));
       }
-      const nlohmann::json row{{"planner", planner},       {"problem", name},
-                               {"runs", o.runs},           {"solved", solved},
-                               {"median_s", median(times)}, {"collision_checks", std::llround(median(checks))},
-                               {"budget_s", o.time_s}};
+      const nlohmann::json row{
+          {"planner", planner},  {"problem", name},           {"runs", o.runs},
+          {"solved", solved},    {"median_s", median(times)}, {"collision_checks", std::llround(median(checks))},
+          {"budget_s", o.time_s}};
       summary.push_back(row);
       if (!o.json)
-        std::printf("%-12s %-16s %5d %7d %11.2f %17lld\n", planner.c_str(), name.c_str(), o.runs, solved,
-                    median(times), std::llround(median(checks)));
+        std::printf("%-12s %-16s %5d %7d %11.2f %17lld\n", planner.c_str(), name.c_str(), o.runs, solved, median(times),
+                    std::llround(median(checks)));
       std::fflush(stdout);
     }
   }
@@ -186,10 +188,11 @@ void benchObject(const BenchObjectOptions& o) {
   const roadmap::Graph& graph = rm.graph;
   nlohmann::json rows = nlohmann::json::array();
   if (!o.json)
-    std::printf("roadmap: %s: %d vertices, %d edges, built in %.2f s\n"
-                "%-16s %6s %7s %11s %11s %9s | %-11s %5s %7s %10s %10s\n",
-                rm.source.c_str(), graph.vertexCount(), graph.edgeCount(), rm.build_s, "problem", "runs", "solved",
-                "median_ms", "p95_ms", "length", "ompl", "runs", "solved", "median_s", "ratio");
+    std::printf(
+        "roadmap: %s: %d vertices, %d edges, built in %.2f s\n"
+        "%-16s %6s %7s %11s %11s %9s | %-11s %5s %7s %10s %10s\n",
+        rm.source.c_str(), graph.vertexCount(), graph.edgeCount(), rm.build_s, "problem", "runs", "solved", "median_ms",
+        "p95_ms", "length", "ompl", "runs", "solved", "median_s", "ratio");
   for (const auto& name : o.problems) {
     const scene::Problem& problem = pz.problems.get(name);
     scene::validateProblem(pz, problem);
@@ -232,7 +235,8 @@ void addBenchCommands(CLI::App& app) {
   auto* b = app.add_subcommand("bench", "benchmarks (timings live here, never in tests)");
   b->require_subcommand(1);
   static BenchOmplOptions o;
-  auto* om = b->add_subcommand("ompl", "run OMPL planners directly on the object-only problem, with our collision checking");
+  auto* om =
+      b->add_subcommand("ompl", "run OMPL planners directly on the object-only problem, with our collision checking");
   addPuzzleOption(*om, o.puzzle);
   om->add_option("--problem", o.problems, "problem name(s); default: change flip dhook");
   om->add_option("--planner", o.planners, "planner name(s): RRTConnect BiTRRT BKPIECE1 KPIECE1 PRM LazyPRM RRT SBL");
@@ -243,7 +247,8 @@ void addBenchCommands(CLI::App& app) {
   om->add_option("--records", o.records, "append one JSON line per run to this file");
   om->callback([] { benchOmpl(o); });
   static BenchObjectOptions ob;
-  auto* obj = b->add_subcommand("object", "our object-level query on the roadmap beside OMPL planners, same problem and process");
+  auto* obj = b->add_subcommand("object",
+                                "our object-level query on the roadmap beside OMPL planners, same problem and process");
   addPuzzleOption(*obj, ob.puzzle);
   obj->add_option("--store", ob.store, "roadmap store (default: grow one from the puzzle's queries.yaml, timed)");
   obj->add_option("--problem", ob.problems, "problem name(s); default: all four");

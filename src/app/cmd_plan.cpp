@@ -50,8 +50,9 @@ int planObject(const PlanObjectOptions& o) {
   const auto r = object_planning::runObjectQuery(worlds, problem, graph, costs, o.params, o.shortcut);
   if (o.learn) store.saveCosts(costs);  // paper Table II: costs persist across runs
   const auto& s = r.plan.stats;
-  const nlohmann::json timings{{"load", load_s},           {"setup", setup_s},      {"connect", s.connect_s}, {"search", s.search_s},
-                               {"validate", s.validate_s}, {"shortcut", r.shortcut_s}, {"query", r.total_s}};
+  const nlohmann::json timings{{"load", load_s},       {"setup", setup_s},         {"connect", s.connect_s},
+                               {"search", s.search_s}, {"validate", s.validate_s}, {"shortcut", r.shortcut_s},
+                               {"query", r.total_s}};
   if (o.json) {
     nlohmann::json j{{"status", object_planning::toString(r.plan.status)},
                      {"problem", problem.name},
@@ -69,8 +70,9 @@ int planObject(const PlanObjectOptions& o) {
   } else {
     std::printf("problem %s on %s (%d vertices, %d edges): %s\n", problem.name.c_str(), o.store.c_str(),
                 graph.vertexCount(), graph.edgeCount(), object_planning::toString(r.plan.status));
-    std::printf("  stages [s]: load %.4f  setup %.4f | connect %.4f  search %.4f  validate %.4f  shortcut %.4f  (query %.4f)\n",
-                load_s, setup_s, s.connect_s, s.search_s, s.validate_s, r.shortcut_s, r.total_s);
+    std::printf(
+        "  stages [s]: load %.4f  setup %.4f | connect %.4f  search %.4f  validate %.4f  shortcut %.4f  (query %.4f)\n",
+        load_s, setup_s, s.connect_s, s.search_s, s.validate_s, r.shortcut_s, r.total_s);
     std::printf("  candidates %d, vertices checked %d (invalid %d), edges checked %d (invalid %d)\n", s.candidates,
                 s.vertices_checked, s.invalid_vertices, s.edges_checked, s.invalid_edges);
     if (r.plan.solved())
@@ -82,8 +84,8 @@ int planObject(const PlanObjectOptions& o) {
     throw InputError(pz.problems.file.string(),
                      "problems[" + std::to_string(pz.problems.indexOf(problem.name)) + (atStart ? "].start" : "].goal"),
                      "problem '" + problem.name + "': " +
-                         (atStart ? "start cannot be joined to the roadmap" : "goal not reachable on this roadmap") + " (" +
-                         object_planning::toString(r.plan.status) + ")");
+                         (atStart ? "start cannot be joined to the roadmap" : "goal not reachable on this roadmap") +
+                         " (" + object_planning::toString(r.plan.status) + ")");
   }
   return 0;
 }

@@ -56,8 +56,11 @@ int build(const BuildOptions& o) {
   const roadmap::GrowParams& gp = o.grow;
   auto commit = [&](const roadmap::Graph& g, const roadmap::GrowStep& step) {
     const double total = previous + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    nlohmann::json params{{"radius", gp.radius},   {"cycle_factor", gp.cycle_factor}, {"max_near", gp.max_near},
-                          {"planner", gp.planner}, {"planner_time_s", gp.planner_time_s},
+    nlohmann::json params{{"radius", gp.radius},
+                          {"cycle_factor", gp.cycle_factor},
+                          {"max_near", gp.max_near},
+                          {"planner", gp.planner},
+                          {"planner_time_s", gp.planner_time_s},
                           {"planner_check_budget", gp.planner_check_budget}};
     store.saveGraph(g, {{"scene_name", pz.scene.name},
                         {"build_params", params.dump()},
@@ -107,7 +110,11 @@ void info(const std::string& file, bool json) {
                      {"edges", g.edgeCount()},
                      {"components", g.componentCount()},
                      {"component_sizes", sizes},
-                     {"cost", {{"min", cmin}, {"max", cmax}, {"mean", g.vertexCount() ? csum / g.vertexCount() : 0.0}, {"nonzero", nonzero}}},
+                     {"cost",
+                      {{"min", cmin},
+                       {"max", cmax},
+                       {"mean", g.vertexCount() ? csum / g.vertexCount() : 0.0},
+                       {"nonzero", nonzero}}},
                      {"zones", zones.size()},
                      {"metadata", meta}};
     std::printf("%s\n", j.dump(2).c_str());

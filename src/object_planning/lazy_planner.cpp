@@ -37,11 +37,16 @@ void LazyPlannerParams::validate() const {
 
 const char* toString(ObjectPlanStatus s) {
   switch (s) {
-    case ObjectPlanStatus::kSolved: return "solved";
-    case ObjectPlanStatus::kStartNotConnected: return "start_not_connected";
-    case ObjectPlanStatus::kGoalNotConnected: return "goal_not_connected";
-    case ObjectPlanStatus::kNoPath: return "no_path";
-    case ObjectPlanStatus::kCandidateLimit: return "candidate_limit";
+    case ObjectPlanStatus::kSolved:
+      return "solved";
+    case ObjectPlanStatus::kStartNotConnected:
+      return "start_not_connected";
+    case ObjectPlanStatus::kGoalNotConnected:
+      return "goal_not_connected";
+    case ObjectPlanStatus::kNoPath:
+      return "no_path";
+    case ObjectPlanStatus::kCandidateLimit:
+      return "candidate_limit";
   }
   return "unknown";
 }
@@ -83,8 +88,12 @@ namespace {
 /// planner terminates, all validity flags are reset" -- they die with the query).
 struct Query {
   Query(const roadmap::Graph& g, const Configuration& start, const Configuration& goal)
-      : graph(g), sg{g, {start, goal}, {}}, S(g.vertexCount()), G(g.vertexCount() + 1),
-        vflag(g.vertexCount() + 2, kUnknown), eflag(g.edgeCount(), kUnknown) {
+      : graph(g),
+        sg{g, {start, goal}, {}},
+        S(g.vertexCount()),
+        G(g.vertexCount() + 1),
+        vflag(g.vertexCount() + 2, kUnknown),
+        eflag(g.edgeCount(), kUnknown) {
     vflag[S] = vflag[G] = kValid;
   }
   bool touches(VertexId v) const {

@@ -192,9 +192,8 @@ RoadmapStore RoadmapStore::open(const std::filesystem::path& file, const std::st
       Transaction t(s.db_, tmp.string());
       exec(s.db_, kSchema, tmp.string());
       Stmt ins(s.db_, "INSERT INTO meta(key, value) VALUES(?, ?)", tmp.string());
-      for (const auto& [k, v] : std::map<std::string, std::string>{{"format_version", std::to_string(kFormatVersion)},
-                                                                   {"scene_hash", scene_hash},
-                                                                   {"created", nowIso()}})
+      for (const auto& [k, v] : std::map<std::string, std::string>{
+               {"format_version", std::to_string(kFormatVersion)}, {"scene_hash", scene_hash}, {"created", nowIso()}})
         ins.bind(1, k).bind(2, v).run();
       t.commit();
     }
@@ -204,8 +203,8 @@ RoadmapStore RoadmapStore::open(const std::filesystem::path& file, const std::st
   const std::string h = s.metadata("scene_hash");
   if (h != scene_hash)
     throw InputError(file.string(), "scene_hash",
-                     "roadmap store was built for another scene (geometry hash " + h + ", this scene's is " + scene_hash +
-                         "); use another --store or rebuild");
+                     "roadmap store was built for another scene (geometry hash " + h + ", this scene's is " +
+                         scene_hash + "); use another --store or rebuild");
   return s;
 }
 
@@ -327,8 +326,10 @@ void RoadmapStore::replaceZones(const std::vector<ZoneRecord>& zones, const std:
   }
   Stmt ins(db_, "INSERT OR REPLACE INTO zones(vertex, arm, grasp, length) VALUES(?,?,?,?)", file_.string());
   for (const auto& z : zones) ins.bind(1, z.vertex).bind(2, z.arm).bind(3, z.grasp).bind(4, z.length).run();
-  Stmt um(db_, "INSERT INTO meta(key, value) VALUES('grasp_set_hash', ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value",
-          file_.string());
+  Stmt um(
+      db_,
+      "INSERT INTO meta(key, value) VALUES('grasp_set_hash', ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value",
+      file_.string());
   um.bind(1, grasp_set_hash).run();
   t.commit();
 }

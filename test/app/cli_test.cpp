@@ -1,11 +1,10 @@
 // The regrip executable: outputs, exit statuses (2 for bad input), and stores
 // that survive a killed or interrupted build.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fcntl.h>
 
 #include <array>
 #include <chrono>
@@ -40,7 +39,8 @@ Run run(const std::string& args) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / (std::string("regrip_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           (std::string("regrip_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "puzzle");
     for (const char* f : {"scene.yaml", "problems.yaml", "queries.yaml"})
@@ -62,7 +62,8 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, SceneCheckReportsEveryProblemValid) {
   const auto r = run("scene check");
   EXPECT_EQ(r.status, 0) << r.out;
-  for (const char* p : {"change ", "flip ", "dhook ", "change_obstacle "}) EXPECT_NE(r.out.find(p), std::string::npos) << p;
+  for (const char* p : {"change ", "flip ", "dhook ", "change_obstacle "})
+    EXPECT_NE(r.out.find(p), std::string::npos) << p;
   EXPECT_EQ(r.out.find("INVALID"), std::string::npos);
   EXPECT_NE(r.out.find("plate_with_holes"), std::string::npos);
 }
@@ -97,7 +98,8 @@ TEST_F(Cli, EachBadInputNamesFileAndField) {
       {"scene.yaml", "shape: {type: box, size: [0.06, 0.04, 0.10]}", "shape: {type: mesh, file: missing.stl}",
        "scene.yaml: field 'objects[2].shape.file': mesh file not found"},
       {"scene.yaml", "name: ring_card", "name: [ring_card", "scene.yaml: malformed YAML at line"},
-      {"scene.yaml", "motion_resolution: 0.0005", "motion_resolution: 0.0005\nresolution: 1", "field 'resolution': unknown key"},
+      {"scene.yaml", "motion_resolution: 0.0005", "motion_resolution: 0.0005\nresolution: 1",
+       "field 'resolution': unknown key"},
       {"problems.yaml", "goal:  {p: [ 0.05, 0.0, 0.095], q: [0.5, 0.5, 0.5, 0.5]}",
        "goal:  {p: [ 0.05, 0.0, 0.095], q: [0.5, 0.5, 0.5, 0.9]}", "field 'problems[0].goal.q': quaternion"},
       {"problems.yaml", "start: {p: [-0.05, 0.0, 0.095]", "start: {p: [-0.05, .nan, 0.095]",
@@ -123,7 +125,8 @@ TEST_F(Cli, SceneExportWritesObjFiles) {
   EXPECT_EQ(n, 9);  // the scene, and each of 4 problems at start and goal
   std::ifstream in(dir_ / "out" / "change_obstacle_start.obj");
   std::string s{std::istreambuf_iterator<char>(in), {}};
-  for (const char* o : {"o card", "o ridge", "o stand", "o block", "o ring"}) EXPECT_NE(s.find(o), std::string::npos) << o;
+  for (const char* o : {"o card", "o ridge", "o stand", "o block", "o ring"})
+    EXPECT_NE(s.find(o), std::string::npos) << o;
 }
 
 TEST_F(Cli, BuildThenPlanObjectAsJson) {
@@ -137,11 +140,25 @@ TEST_F(Cli, BuildThenPlanObjectAsJson) {
   EXPECT_EQ(j["path"][0]["p"].size(), 3u);
   EXPECT_EQ(j["path"][0]["q"].size(), 4u);
   EXPECT_GT(j["length"].get<double>(), 0.0);
-  for (const char* t : {"load", "setup", "connect", "search", "validate", "shortcut", "query"}) EXPECT_TRUE(j["timings"].contains(t)) << t;
-  // Running the build again grows the same store: nothing new to add.
+  for (const char* t : {"load", "setup", "connect", "search", "validate", "shortcut", "query"})
+    EXPECT_TRUE(j["timings"].contains(t)) << t;
+  // Running the build again grows the same store: nothing new to add. Every
+  // operator query is already answered by the roadmap (Algorithm 1, step 3), so
+  // every progress line reports "already connected", +0 vertices, +0 edges, and
+  // the counts stay.
+  const auto before = nlohmann::json::parse(run("roadmap info --json --store " + store).out);
   const auto again = run("roadmap build --store " + store);
-  EXPECT_EQ(again.status, 0);
+  EXPECT_EQ(again.status, 0) << again.out;
+  int lines = 0;
+  for (std::size_t i = again.out.find("\n["); i != std::string::npos; i = again.out.find("\n[", i + 1)) {
+    const std::string line = again.out.substr(i + 1, again.out.find('\n', i + 1) - i - 1);
+    EXPECT_NE(line.find("already connected +0 v +0 e"), std::string::npos) << line;
+    ++lines;
+  }
+  EXPECT_GT(lines, 0) << again.out;
   const auto info = nlohmann::json::parse(run("roadmap info --json --store " + store).out);
+  EXPECT_EQ(info["vertices"], before["vertices"]);
+  EXPECT_EQ(info["edges"], before["edges"]);
   EXPECT_EQ(info["metadata"]["scene_name"], "ring_card");
 }
 
@@ -177,8 +194,8 @@ pid_t startBuild(const std::string& store) {
     const int devnull = ::open("/dev/null", 1);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(REGRIP_BINARY, REGRIP_BINARY, "roadmap", "build", "--no-queries", "--random", "100000", "--sampler", "uniform",
-          "--planner-checks", "20000", "--store", store.c_str(), static_cast<char*>(nullptr));
+    execl(REGRIP_BINARY, REGRIP_BINARY, "roadmap", "build", "--no-queries", "--random", "100000", "--sampler",
+          "uniform", "--planner-checks", "20000", "--store", store.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   return pid;

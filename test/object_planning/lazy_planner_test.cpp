@@ -1,12 +1,12 @@
 // Lazy search with vertex costs against a scripted validity oracle: no collision
 // checking, exact expectations (as MoveIt Task Constructor tests its search).
+#include "regrip/object_planning/lazy_planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
-
-#include "regrip/object_planning/lazy_planner.hpp"
 
 namespace regrip::object_planning {
 namespace {
@@ -23,7 +23,9 @@ class ScriptedOracle : public ValidityOracle {
   std::set<std::pair<long, long>> bad_states;  // positions in mm
   std::set<std::pair<std::pair<long, long>, std::pair<long, long>>> bad_motions;
   mutable int state_calls = 0, motion_calls = 0;
-  static std::pair<long, long> key(const Configuration& X) { return {std::lround(X.p.x() * 1000), std::lround(X.p.y() * 1000)}; }
+  static std::pair<long, long> key(const Configuration& X) {
+    return {std::lround(X.p.x() * 1000), std::lround(X.p.y() * 1000)};
+  }
   bool stateValid(const Configuration& X) const override {
     ++state_calls;
     return !bad_states.count(key(X));
@@ -176,6 +178,26 @@ TEST(LazyPlanner, LearnedEdgeCostReroutesWhenRoutesShareEndpoints) {
   EXPECT_EQ(second.vertices, (std::vector<VertexId>{a, c, d, b}));
 }
 
+// The graph is only read: two queries on one roadmap, each with its own costs,
+// do not see each other's learning (what lets threads share a roadmap).
+TEST(LazyPlanner, QueriesWithTheirOwnCostsShareOneRoadmap) {
+  const Graph g = ladder();
+  LazyPlannerParams p = params();
+  p.unbump_on_success = false;
+  p.bump_height = 1.0;
+  const LazyPlanner planner(p);
+  LearnedCosts learner = LearnedCosts::zeros(g), fresh = LearnedCosts::zeros(g);
+  ScriptedOracle blocked, clear;
+  blocked.bad_states.insert({200, 0});
+  ASSERT_TRUE(planner.plan(g, learner, blocked, at(-0.01, 0), at(0.31, 0)).solved());
+  EXPECT_EQ(fresh.vertex, std::vector<double>(8, 0.0));
+  EXPECT_EQ(planner.plan(g, fresh, clear, at(-0.01, 0), at(0.31, 0)).vertices, (std::vector<VertexId>{0, 1, 2, 3}));
+  EXPECT_EQ(planner.plan(g, learner, clear, at(-0.01, 0), at(0.31, 0)).vertices,
+            (std::vector<VertexId>{0, 4, 5, 6, 7, 3}));
+  LearnedCosts wrong;  // sized for another roadmap
+  EXPECT_THROW(planner.plan(g, wrong, clear, at(-0.01, 0), at(0.31, 0)), std::logic_error);
+}
+
 TEST(LazyPlanner, UnbumpLowersCostsButNeverBelowZero) {
   const Graph g = ladder();
   LearnedCosts costs = LearnedCosts::zeros(g);
@@ -204,8 +226,10 @@ TEST(LazyPlanner, ReportsUnreachableGoalAndUnconnectedStart) {
   ScriptedOracle o;
   o.bad_states.insert({300, 0});  // the goal's only neighbour
   EXPECT_EQ(LazyPlanner(params()).plan(g, costs, o, at(-0.01, 0), at(0.31, 0)).status, ObjectPlanStatus::kNoPath);
-  EXPECT_EQ(LazyPlanner(params()).plan(g, costs, o, at(-0.5, 0), at(0.31, 0)).status, ObjectPlanStatus::kStartNotConnected);
-  EXPECT_EQ(LazyPlanner(params()).plan(g, costs, o, at(-0.01, 0), at(0.9, 0)).status, ObjectPlanStatus::kGoalNotConnected);
+  EXPECT_EQ(LazyPlanner(params()).plan(g, costs, o, at(-0.5, 0), at(0.31, 0)).status,
+            ObjectPlanStatus::kStartNotConnected);
+  EXPECT_EQ(LazyPlanner(params()).plan(g, costs, o, at(-0.01, 0), at(0.9, 0)).status,
+            ObjectPlanStatus::kGoalNotConnected);
 }
 
 // Two routes between the same endpoints, through distinct vertices: A* must weigh

@@ -1,8 +1,9 @@
 // Algorithm 1's rules on small hand-made roadmaps in an empty world.
+#include "regrip/roadmap/grow.hpp"
+
 #include <gtest/gtest.h>
 
 #include "regrip/geometry/shapes.hpp"
-#include "regrip/roadmap/grow.hpp"
 
 namespace regrip::roadmap {
 namespace {

@@ -1,3 +1,5 @@
+#include "regrip/roadmap/store.hpp"
+
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -7,7 +9,6 @@
 #include "regrip/core/error.hpp"
 #include "regrip/core/rng.hpp"
 #include "regrip/roadmap/learned_costs.hpp"
-#include "regrip/roadmap/store.hpp"
 
 namespace regrip::roadmap {
 namespace {
@@ -96,8 +97,8 @@ TEST_F(Store, GrowsIncrementallyAndSavesCosts) {
   s.saveCosts(LearnedCosts::zeros(g));
   EXPECT_EQ(s.loadCosts().vertex, std::vector<double>(51, 0.0));
   EXPECT_THROW(s.saveCosts(LearnedCosts::zeros(randomGraph(60, 1))), std::logic_error);  // costs of another roadmap
-  EXPECT_THROW(s.saveGraph(randomGraph(10, 2)), std::logic_error);  // stores only grow
-  EXPECT_EQ(s.loadGraph(Metric(0.05)).vertexCount(), 51);           // and the failed save changed nothing
+  EXPECT_THROW(s.saveGraph(randomGraph(10, 2)), std::logic_error);                       // stores only grow
+  EXPECT_EQ(s.loadGraph(Metric(0.05)).vertexCount(), 51);  // and the failed save changed nothing
 }
 
 // A store of format version 1 (costs as columns of vertices and edges, written

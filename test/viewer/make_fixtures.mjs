@@ -17,7 +17,12 @@ mkdirSync(out, { recursive: true });
 //    leaves them), so the colour scale has a range to show.
 const store = join(out, 'roadmap.db');
 regripOk(['roadmap', 'build', '--seed', '1', '--store', store]);
-const sql = spawnSync('sqlite3', [store, 'update vertices set cost = (id % 7) * 0.25 + id * 0.01'], { encoding: 'utf8' });
+// Store format 2 (docs/formats.md): learned costs in their own table, a missing row = 0.
+const sql = spawnSync(
+  'sqlite3',
+  [store, "insert or replace into costs(kind, id, cost) select 'vertex', id, (id % 7) * 0.25 + id * 0.01 from vertices where id > 0"],
+  { encoding: 'utf8' },
+);
 if (sql.status !== 0) throw new Error(`sqlite3: ${sql.stderr}`);
 
 // 2. The path: planned, so what the page animates is a real, collision-free plan.

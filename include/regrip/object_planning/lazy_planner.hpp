@@ -57,17 +57,17 @@ class WorldOracle : public ValidityOracle {
 };
 
 struct LazyPlannerParams {
-  int connect_k = 10;              ///< nearest vertices tried when joining start / goal
-  int connect_enough = 3;          ///< ... stopping after this many valid edges
-  double connect_radius = 0.15;    ///< ... within this distance [metric units]
-  double cost_weight = 1.0;        ///< weight of vertex costs against lengths
+  int connect_k = 10;            ///< nearest vertices tried when joining start / goal
+  int connect_enough = 3;        ///< ... stopping after this many valid edges
+  double connect_radius = 0.15;  ///< ... within this distance [metric units]
+  double cost_weight = 1.0;      ///< weight of vertex costs against lengths
   /// q of the cost bump [metric units of path length]: about a short path's length
   /// (the ring-and-card paths are 0.25-1.0), so that two or three runs into an
   /// obstacle outweigh a detour of that size (paper Table II).
   double bump_height = 0.25;
-  double bump_radius = 0.03;       ///< r of the cost bump [metric units]
-  int max_candidates = 500;        ///< candidate paths before giving up
-  bool unbump_on_success = true;   ///< lower costs around a valid candidate's vertices
+  double bump_radius = 0.03;      ///< r of the cost bump [metric units]
+  int max_candidates = 500;       ///< candidate paths before giving up
+  bool unbump_on_success = true;  ///< lower costs around a valid candidate's vertices
 
   /// @throws InputError naming the field for an invalid value.
   void validate() const;
@@ -86,9 +86,9 @@ struct ObjectPlanStats {
 
 struct ObjectPlan {
   ObjectPlanStatus status = ObjectPlanStatus::kNoPath;
-  std::vector<Configuration> path;      ///< start, roadmap vertices..., goal
+  std::vector<Configuration> path;          ///< start, roadmap vertices..., goal
   std::vector<roadmap::VertexId> vertices;  ///< roadmap vertices of the path
-  double length = 0;                    ///< metric length of the path
+  double length = 0;                        ///< metric length of the path
   ObjectPlanStats stats;
   bool solved() const { return status == ObjectPlanStatus::kSolved; }
 };

@@ -2,7 +2,7 @@
 // One object-level query of a problem (paper section III-C): the problem's
 // collision worlds, a lazy plan on the roadmap with the given learned costs, an
 // optional shortcut, timings. Used by `regrip plan object` and `regrip bench
-// object`, and by the manipulation level (docs/architecture.md) for its object paths.
+// object`, and by the manipulation level for its object paths (paper III-D).
 #include <vector>
 
 #include "regrip/collision/world.hpp"

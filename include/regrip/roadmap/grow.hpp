@@ -36,9 +36,9 @@
 namespace regrip::roadmap {
 
 struct GrowParams {
-  double radius = 0.06;          ///< r: near-set radius [metric units, m]
-  double cycle_factor = 2.0;     ///< K of the useful-cycle rule
-  int max_near = 12;             ///< at most this many near vertices are tried per new vertex
+  double radius = 0.06;       ///< r: near-set radius [metric units, m]
+  double cycle_factor = 2.0;  ///< K of the useful-cycle rule
+  int max_near = 12;          ///< at most this many near vertices are tried per new vertex
   std::string planner = "RRTConnect";
   double planner_time_s = 10.0;  ///< wall-time guard of one RunPlanner call
   /// Collision checks one RunPlanner call may spend: a budget in checks, not in

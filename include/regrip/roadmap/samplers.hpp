@@ -3,7 +3,7 @@
 // (`regrip roadmap build --random N`): OMPL's valid-state samplers on the object's
 // SE(3) space (roadmap/ompl_adapter.hpp), checked against the fixed object.
 // Their random choices come from OMPL's process-wide generator: seed it once with
-// roadmap::seedOmpl before making a sampler (docs/architecture.md, determinism).
+// roadmap::seedOmpl before making a sampler (roadmap/grow_session.hpp, "Seeding").
 #include <memory>
 #include <optional>
 #include <string>
