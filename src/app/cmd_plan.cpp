@@ -2,11 +2,14 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
-#include "app/object_query.hpp"
 #include "regrip/core/error.hpp"
+#include "regrip/object_planning/object_query.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
+#include "regrip/roadmap/store.hpp"
+#include "regrip/scene/scene.hpp"
 
 namespace regrip::app {
 
@@ -20,24 +23,6 @@ nlohmann::json pathToJson(const std::vector<Configuration>& path) {
   for (const auto& X : path)
     j.push_back({{"p", {X.p.x(), X.p.y(), X.p.z()}}, {"q", {X.q.w(), X.q.x(), X.q.y(), X.q.z()}}});
   return j;
-}
-
-ObjectQueryResult runObjectQuery(const ProblemWorlds& worlds, const scene::Problem& problem, roadmap::Graph& graph,
-                                 const object_planning::LazyPlannerParams& params, bool shortcut) {
-  const auto t0 = Clock::now();
-  const object_planning::WorldOracle roadmapOracle(worlds.obstacles), queryOracle(worlds.full);
-  const object_planning::LazyPlanner planner(params);
-  ObjectQueryResult r;
-  r.plan = planner.plan(graph, roadmapOracle, queryOracle, problem.start, problem.goal);
-  r.path = r.plan.path;
-  if (r.plan.solved() && shortcut) {
-    const auto t = Clock::now();
-    r.path = object_planning::shortcutPath(worlds.full, r.path);
-    r.shortcut_s = since(t);
-  }
-  r.length = object_planning::pathLength(worlds.full.metric(), r.path);
-  r.total_s = since(t0);
-  return r;
 }
 
 namespace {
@@ -55,17 +40,19 @@ int planObject(const PlanObjectOptions& o) {
   const scene::Problem& problem = pz.problems.get(o.problem);
   scene::validateProblem(pz, problem);
   auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
-  roadmap::Graph graph = store.loadGraph(pz.scene.world().metric());
+  const roadmap::Graph graph = store.loadGraph(pz.scene.world().metric());
+  roadmap::LearnedCosts costs = store.loadCosts();
   const double load_s = since(t0);
   auto t = Clock::now();
-  const ProblemWorlds worlds(pz, problem);
+  const object_planning::ProblemWorlds worlds(pz, problem);
   const double setup_s = since(t);
   roadmap::seedOmpl(o.seed);
-  const auto r = runObjectQuery(worlds, problem, graph, o.params, o.shortcut);
-  if (o.learn) store.saveCosts(graph);  // paper Table II: costs persist across runs
+  const auto r = object_planning::runObjectQuery(worlds, problem, graph, costs, o.params, o.shortcut);
+  if (o.learn) store.saveCosts(costs);  // paper Table II: costs persist across runs
   const auto& s = r.plan.stats;
-  const nlohmann::json timings{{"load", load_s},           {"setup", setup_s},      {"connect", s.connect_s}, {"search", s.search_s},
-                               {"validate", s.validate_s}, {"shortcut", r.shortcut_s}, {"query", r.total_s}};
+  const nlohmann::json timings{{"load", load_s},       {"setup", setup_s},         {"connect", s.connect_s},
+                               {"search", s.search_s}, {"validate", s.validate_s}, {"shortcut", r.shortcut_s},
+                               {"query", r.total_s}};
   if (o.json) {
     nlohmann::json j{{"status", object_planning::toString(r.plan.status)},
                      {"problem", problem.name},
@@ -83,8 +70,9 @@ int planObject(const PlanObjectOptions& o) {
   } else {
     std::printf("problem %s on %s (%d vertices, %d edges): %s\n", problem.name.c_str(), o.store.c_str(),
                 graph.vertexCount(), graph.edgeCount(), object_planning::toString(r.plan.status));
-    std::printf("  stages [s]: load %.4f  setup %.4f | connect %.4f  search %.4f  validate %.4f  shortcut %.4f  (query %.4f)\n",
-                load_s, setup_s, s.connect_s, s.search_s, s.validate_s, r.shortcut_s, r.total_s);
+    std::printf(
+        "  stages [s]: load %.4f  setup %.4f | connect %.4f  search %.4f  validate %.4f  shortcut %.4f  (query %.4f)\n",
+        load_s, setup_s, s.connect_s, s.search_s, s.validate_s, r.shortcut_s, r.total_s);
     std::printf("  candidates %d, vertices checked %d (invalid %d), edges checked %d (invalid %d)\n", s.candidates,
                 s.vertices_checked, s.invalid_vertices, s.edges_checked, s.invalid_edges);
     if (r.plan.solved())
@@ -96,8 +84,8 @@ int planObject(const PlanObjectOptions& o) {
     throw InputError(pz.problems.file.string(),
                      "problems[" + std::to_string(pz.problems.indexOf(problem.name)) + (atStart ? "].start" : "].goal"),
                      "problem '" + problem.name + "': " +
-                         (atStart ? "start cannot be joined to the roadmap" : "goal not reachable on this roadmap") + " (" +
-                         object_planning::toString(r.plan.status) + ")");
+                         (atStart ? "start cannot be joined to the roadmap" : "goal not reachable on this roadmap") +
+                         " (" + object_planning::toString(r.plan.status) + ")");
   }
   return 0;
 }
