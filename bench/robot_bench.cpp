@@ -110,7 +110,8 @@ void BM_RobotCollisionCheck(benchmark::State& st) {
     if (at.feasible) break;
   }
   robot::updateKinematics(*f.robot.model, f.robot.X_WR, ws.robot);
-  for (auto _ : st) benchmark::DoNotOptimize(checker.collision().check(ws.robot, &X_WO, 0).free);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(checker.collision().check(ws.robot, &X_WO, robot::HoldingArms::of(0)).free);
 }
 BENCHMARK(BM_RobotCollisionCheck);
 
@@ -137,7 +138,8 @@ void BM_ZoneValue(benchmark::State& st) {
   const Configuration X = f.puzzle.problems.get("change").start;
   roadmap::Graph g{f.puzzle.scene.world().metric()};
   g.addVertex(X);
-  for (const Eigen::Vector3d& d : {Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d(0, 0.02, 0), Eigen::Vector3d(0.0, -0.01, 0.02)})
+  for (const Eigen::Vector3d& d :
+       {Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d(0, 0.02, 0), Eigen::Vector3d(0.0, -0.01, 0.02)})
     g.addEdge(0, g.addVertex(Configuration(X.p + d, X.q)));
   int grasp = 0;
   Rng rng(1);

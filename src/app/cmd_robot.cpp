@@ -15,9 +15,10 @@
 #include "regrip/core/error.hpp"
 #include "regrip/grasps/feasibility.hpp"
 #include "regrip/grasps/setup.hpp"
+#include "regrip/grasps/zone_store.hpp"
 #include "regrip/grasps/zones.hpp"
-#include "regrip/robot/ik.hpp"
 #include "regrip/roadmap/store.hpp"
+#include "regrip/robot/ik.hpp"
 #include "regrip/scene/scene.hpp"
 
 namespace regrip::app {
@@ -31,31 +32,6 @@ double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const std::size_t i = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
   return v[i];
-}
-
-std::string fileText(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// What zones depend on besides the roadmap: the grasp set, the robot (URDF, groups)
-// and where it stands. A change in any of them recomputes every vertex.
-std::string zoneInputsHash(const grasps::PuzzleRobot& pr) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&h](const std::string& s) {
-    for (unsigned char c : s) {
-      h ^= c;
-      h *= 1099511628211ULL;
-    }
-  };
-  mix(pr.grasps.hash());
-  mix(fileText(pr.file));
-  mix(fileText(pr.model->urdfFile()));
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
 }
 
 // ---- grasps check -------------------------------------------------------------------
@@ -76,8 +52,7 @@ int graspsCheck(const GraspsCheckOptions& o) {
     grasps::GraspWorkspace ws(checker);
     robot::updateKinematics(model, pr.X_WR, ws.robot);
     const auto c = checker.collision().check(ws.robot);
-    if (!c.free)
-      throw InputError(pr.file.string(), "base_pose", "the robot at home collides: " + c.str());
+    if (!c.free) throw InputError(pr.file.string(), "base_pose", "the robot at home collides: " + c.str());
   }
   nlohmann::json report = nlohmann::json::array();
   if (!o.json)
@@ -154,48 +129,38 @@ int zonesBuild(const ZonesBuildOptions& o) {
   const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
   auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
   const roadmap::Graph graph = store.loadGraph(Metric(pz.scene.metric_length));
-  const std::string hash = zoneInputsHash(pr);
   // Zones are computed in the scene alone (paper III-B: offline, after roadmap
   // construction); problem obstacles are the online planner's business.
   const grasps::GraspChecker checker(pr.model, pr.X_WR, pz.scene.world(), pr.grasps);
-  std::vector<roadmap::VertexId> vertices;  // empty: all
-  const bool all = o.all || store.metadata("grasp_set_hash") != hash;
-  if (!all) {
-    vertices = store.verticesNeedingZones();
-    if (vertices.empty()) {
-      std::printf("zones of %s are up to date (%d vertices)\n", o.store.c_str(), graph.vertexCount());
-      return 0;
-    }
-  }
-  const std::size_t n = all ? std::size_t(graph.vertexCount()) : vertices.size();
-  std::fprintf(stderr, "computing zones for %zu of %d vertices, %zu arms, %zu grasps (%s)\n", n, graph.vertexCount(),
-               pr.model->arms().size(), pr.grasps.grasps.size(),
-               all ? "all vertices: no zones yet, or the grasp set / robot changed" : "vertices whose edges changed");
-  if (n == 0) {
-    store.replaceZones({}, {}, hash);
-    return 0;
-  }
-  InterruptGuard guard;
   grasps::ZoneParams params;
   params.threads = o.threads;
   params.seed = o.seed;
+  const std::string hash = grasps::zoneInputsHash(pr, checker.params(), params);
+  const grasps::ZoneBuildPlan plan = grasps::planZoneBuild(store, graph.vertexCount(), hash, o.all);
+  if (plan.reason == grasps::ZoneBuildPlan::Reason::kUpToDate) {
+    std::printf("zones of %s are up to date (%d vertices)\n", o.store.c_str(), graph.vertexCount());
+    return 0;
+  }
+  const std::size_t n = plan.vertices.size();
+  std::fprintf(stderr, "computing zones for %zu of %d vertices, %zu arms, %zu grasps (%s)\n", n, graph.vertexCount(),
+               pr.model->arms().size(), pr.grasps.grasps.size(), grasps::toString(plan.reason));
+  InterruptGuard guard;
   const auto t0 = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  const grasps::ZoneResult r = grasps::computeZones(
-      checker, graph, vertices, params, [&](std::size_t d, std::size_t t) { progressBar(d, t, elapsed()); },
+  const grasps::ZoneBuildResult r = grasps::buildZones(
+      store, checker, graph, hash, o.all, params, [&](std::size_t d, std::size_t t) { progressBar(d, t, elapsed()); },
       &InterruptGuard::flag());
+  if (n == 0) return 0;
   std::fprintf(stderr, "\n");
-  if (r.cancelled || InterruptGuard::interrupted()) {
+  if (r.status == grasps::ZoneBuildResult::Status::kCancelled) {
     std::fprintf(stderr, "interrupted after %zu of %zu vertices: nothing stored, %s keeps its previous zones\n",
                  r.vertices_done, n, o.store.c_str());
     return 130;
   }
-  store.replaceZones(r.records, vertices, hash);
-  std::size_t feasible = 0;
-  for (const auto& z : r.records) feasible += z.length > 0;
-  std::printf("zones %s: %zu vertices, %zu (vertex, arm, grasp) records, %zu with a non-zero zone, %.1f s on %d threads\n",
-              o.store.c_str(), n, r.records.size(), feasible, elapsed(),
-              o.threads > 0 ? o.threads : int(std::thread::hardware_concurrency()));
+  std::printf(
+      "zones %s: %zu vertices, %zu (vertex, arm, grasp) records, %zu with a non-zero zone, %.1f s on %d threads\n",
+      o.store.c_str(), n, r.records, r.nonzero, elapsed(),
+      o.threads > 0 ? o.threads : int(std::thread::hardware_concurrency()));
   return 0;
 }
 
@@ -217,8 +182,11 @@ void zonesInfo(const std::string& file, const std::string& puzzle, bool json) {
     by_arm[z.arm].push_back(z.length);
     vertices.insert(z.vertex);
   }
-  nlohmann::json out{{"store", file}, {"records", zones.size()}, {"vertices", vertices.size()},
-                     {"grasp_set_hash", store.metadata("grasp_set_hash")}, {"arms", nlohmann::json::array()}};
+  nlohmann::json out{{"store", file},
+                     {"records", zones.size()},
+                     {"vertices", vertices.size()},
+                     {"grasp_set_hash", store.metadata("grasp_set_hash")},
+                     {"arms", nlohmann::json::array()}};
   if (!json)
     std::printf("zones in %s: %zu records over %zu vertices (inputs hash %s)\n", file.c_str(), zones.size(),
                 vertices.size(), store.metadata("grasp_set_hash", "none").c_str());
@@ -238,9 +206,10 @@ void zonesInfo(const std::string& file, const std::string& puzzle, bool json) {
     }
     nlohmann::json h = nlohmann::json::array();
     for (std::size_t b = 0; b < hist.size(); ++b) {
-      const std::string label = b == 0                  ? "0"
-                                : b == edges.size()     ? "> " + std::to_string(edges.back())
-                                                        : "(" + std::to_string(edges[b - 1]) + ", " + std::to_string(edges[b]) + "]";
+      const std::string label = b == 0 ? "0"
+                                : b == edges.size()
+                                    ? "> " + std::to_string(edges.back())
+                                    : "(" + std::to_string(edges[b - 1]) + ", " + std::to_string(edges[b]) + "]";
       h.push_back({{"range", label}, {"count", hist[b]}});
     }
     out["arms"].push_back({{"arm", name},
@@ -341,7 +310,8 @@ void benchIk(const BenchIkOptions& o) {
   std::printf("%-9s %12s %11s %9s %16s\n", "mode", "success [%]", "median [us]", "p95 [us]", "iterations/solve");
   for (const char* m : {"cold", "tracking"})
     std::printf("%-9s %12.3f %11.2f %9.2f %16.1f\n", m, 100 * out[m]["success_rate"].get<double>(),
-                out[m]["median_us"].get<double>(), out[m]["p95_us"].get<double>(), out[m]["mean_iterations"].get<double>());
+                out[m]["median_us"].get<double>(), out[m]["p95_us"].get<double>(),
+                out[m]["mean_iterations"].get<double>());
 }
 
 }  // namespace
@@ -350,8 +320,8 @@ void addRobotCommands(CLI::App& app) {
   auto* gr = app.add_subcommand("grasps", "grasp sets (paper section III-B)");
   gr->require_subcommand(1);
   static GraspsCheckOptions gc;
-  auto* check = gr->add_subcommand(
-      "check", "per problem: which grasps are feasible for which arm at the start and at the goal");
+  auto* check =
+      gr->add_subcommand("check", "per problem: which grasps are feasible for which arm at the start and at the goal");
   addPuzzleOption(*check, gc.puzzle);
   check->add_flag("--json", gc.json, "print the report as JSON");
   check->add_option("--seed", gc.seed, "seed of the IK restarts")->capture_default_str();
@@ -364,7 +334,8 @@ void addRobotCommands(CLI::App& app) {
   zn->require_subcommand(1);
   static ZonesBuildOptions zb;
   auto* build = zn->add_subcommand(
-      "build", "compute the zones of every roadmap vertex whose edges changed (all of them for a new grasp set or robot)");
+      "build",
+      "compute the zones of every roadmap vertex whose edges changed (all of them for a new grasp set or robot)");
   addPuzzleOption(*build, zb.puzzle);
   build->add_option("--store", zb.store, "roadmap store (SQLite file, from `regrip roadmap build`)")->required();
   build->add_option("--threads", zb.threads, "worker threads (0: all cores)")->capture_default_str();
@@ -385,7 +356,8 @@ void addRobotCommands(CLI::App& app) {
 
 void addRobotBenchCommands(CLI::App& bench) {
   static BenchIkOptions o;
-  auto* ik = bench.add_subcommand("ik", "IK success rate and time per solve, cold and tracking, on random reachable poses");
+  auto* ik =
+      bench.add_subcommand("ik", "IK success rate and time per solve, cold and tracking, on random reachable poses");
   addPuzzleOption(*ik, o.puzzle);
   ik->add_option("--poses", o.poses, "number of poses (each mode)")->capture_default_str();
   ik->add_option("--arm", o.arm, "arm name")->capture_default_str();

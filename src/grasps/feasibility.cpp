@@ -17,11 +17,16 @@ void FeasibilityParams::validate() const {
 
 const char* toString(Stop s) {
   switch (s) {
-    case Stop::kEndOfPath: return "end of path";
-    case Stop::kLimit: return "limit";
-    case Stop::kNoIk: return "no IK";
-    case Stop::kCollision: return "collision";
-    case Stop::kIkJump: return "IK jump";
+    case Stop::kEndOfPath:
+      return "end of path";
+    case Stop::kLimit:
+      return "limit";
+    case Stop::kNoIk:
+      return "no IK";
+    case Stop::kCollision:
+      return "collision";
+    case Stop::kIkJump:
+      return "IK jump";
   }
   return "?";
 }
@@ -53,14 +58,27 @@ Configuration GraspChecker::toolTarget(int arm, int grasp, const Configuration& 
   return X_BW_[arm] * X_WO * grasps_.grasps[grasp].grasp_pose;
 }
 
+namespace {
+
+// The context's joint vector in the workspace, and the holding set with `arm` added.
+robot::HoldingArms applyContext(const GraspChecker& checker, GraspWorkspace& ws, int arm, const RobotContext& context) {
+  REGRIP_CHECK(context.q.size() == 0 || context.q.size() == checker.model().variableCount(),
+               "RobotContext::q must be empty or the full joint vector");
+  REGRIP_CHECK(!context.holding.has(arm), "the checked arm must not be in the context's holding arms");
+  ws.robot.q = context.q.size() == 0 ? checker.homeVariables() : context.q;
+  return context.holding.with(arm);
+}
+
+}  // namespace
+
 PoseFeasibility checkAtPose(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
-                            const Configuration& X_WO, Rng& rng) {
+                            const Configuration& X_WO, Rng& rng, const RobotContext& context) {
   REGRIP_CHECK(checker.graspForArm(arm, grasp), "grasp is not for this arm");
   const auto& model = checker.model();
   const auto& chain = model.arm(arm).chain;
   const Configuration target = checker.toolTarget(arm, grasp, X_WO);
   PoseFeasibility out;
-  ws.robot.q = checker.homeVariables();  // the other arms wait at home
+  const robot::HoldingArms holding = applyContext(checker, ws, arm, context);  // the other arms as in the context
   robot::setGripperOpening(model, arm, checker.grasps().grasps[grasp].opening, ws.robot);
   // The first cold solve starts at the arm's home (natural postures first); each
   // later one from its own random restarts. A redundant arm reaches the same tool
@@ -72,7 +90,7 @@ PoseFeasibility checkAtPose(const GraspChecker& checker, GraspWorkspace& ws, int
     if (!ik.solved()) continue;  // a later attempt may still find one (another budget)
     robot::setArm(model, arm, ik.q, ws.robot);
     robot::updateKinematics(model, checker.robotPose(), ws.robot);
-    const robot::CollisionReport c = checker.collision().check(ws.robot, &X_WO, arm);
+    const robot::CollisionReport c = checker.collision().check(ws.robot, &X_WO, holding);
     if (c.free) {
       out.feasible = true;
       out.q = ik.q;
@@ -84,26 +102,9 @@ PoseFeasibility checkAtPose(const GraspChecker& checker, GraspWorkspace& ws, int
   return out;
 }
 
-double pathLength(const Metric& metric, const std::vector<Configuration>& path) {
-  double L = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) L += metric(path[i - 1], path[i]);
-  return L;
-}
-
-Configuration pointAlong(const Metric& metric, const std::vector<Configuration>& path, double s) {
-  REGRIP_CHECK(!path.empty(), "empty path");
-  if (s <= 0) return path.front();
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const double d = metric(path[i - 1], path[i]);
-    if (s <= d) return d > 0 ? interpolate(path[i - 1], path[i], s / d) : path[i];
-    s -= d;
-  }
-  return path.back();
-}
-
 PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
                            const std::vector<Configuration>& path, double start, const ArmVector& q_start, Rng& rng,
-                           double max_distance) {
+                           double max_distance, const RobotContext& context) {
   REGRIP_CHECK(path.size() >= 1, "empty path");
   REGRIP_CHECK(checker.graspForArm(arm, grasp), "grasp is not for this arm");
   const auto& model = checker.model();
@@ -115,7 +116,7 @@ PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int 
     out.stop = Stop::kLimit;
     return out;
   }
-  ws.robot.q = checker.homeVariables();
+  const robot::HoldingArms holding = applyContext(checker, ws, arm, context);
   robot::setGripperOpening(model, arm, checker.grasps().grasps[grasp].opening, ws.robot);
   double travelled = 0;  // from the start point
   double s0 = 0;         // path distance at the start of segment i
@@ -135,11 +136,12 @@ PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int 
     for (int k = 1; k <= n; ++k) {
       const double d = travelled + len * k / n;
       const bool at_limit = d >= max_distance;
-      const Configuration X_WO =
-          at_limit ? pointAlong(metric, path, start + max_distance) : (k == n ? path[i] : interpolate(a, path[i], double(k) / n));
+      const Configuration X_WO = at_limit ? pointAlong(metric, path, start + max_distance)
+                                          : (k == n ? path[i] : interpolate(a, path[i], double(k) / n));
       const double here = at_limit ? max_distance : d;
       ++out.states;
-      const robot::IkResult ik = robot::trackIk(chain, checker.toolTarget(arm, grasp, X_WO), out.q, checker.params().ik);
+      const robot::IkResult ik =
+          robot::trackIk(chain, checker.toolTarget(arm, grasp, X_WO), out.q, checker.params().ik);
       if (!ik.solved()) {
         // Tell a jump from no solution at all with a cold solve (paper III-B: the
         // IK solutions should not jump discontinuously).
@@ -150,7 +152,7 @@ PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int 
       }
       robot::setArm(model, arm, ik.q, ws.robot);
       robot::updateKinematics(model, checker.robotPose(), ws.robot);
-      const robot::CollisionReport c = checker.collision().check(ws.robot, &X_WO, arm, arm);
+      const robot::CollisionReport c = checker.collision().check(ws.robot, &X_WO, holding, arm);
       if (!c.free) {
         out.stop = Stop::kCollision;
         out.hit = c;
@@ -173,15 +175,99 @@ PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int 
 }
 
 PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
-                           const std::vector<Configuration>& path, double start, Rng& rng, double max_distance) {
-  const PoseFeasibility at = checkAtPose(checker, ws, arm, grasp, pointAlong(checker.metric(), path, start), rng);
+                           const std::vector<Configuration>& path, double start, Rng& rng, double max_distance,
+                           const RobotContext& context) {
+  const PoseFeasibility at =
+      checkAtPose(checker, ws, arm, grasp, pointAlong(checker.metric(), path, start), rng, context);
   if (!at.feasible) {
     PathFeasibility out;
     out.stop = at.reason;
     out.hit = at.hit;
     return out;
   }
-  return followPath(checker, ws, arm, grasp, path, start, at.q, rng, max_distance);
+  return followPath(checker, ws, arm, grasp, path, start, at.q, rng, max_distance, context);
+}
+
+const char* toString(ToolLine l) {
+  switch (l) {
+    case ToolLine::kApproach:
+      return "approach";
+    case ToolLine::kRetreat:
+      return "retreat";
+  }
+  return "?";
+}
+
+const char* toString(LineStatus s) {
+  switch (s) {
+    case LineStatus::kOk:
+      return "ok";
+    case LineStatus::kNoIk:
+      return "no IK";
+    case LineStatus::kIkJump:
+      return "IK jump";
+    case LineStatus::kCollision:
+      return "collision";
+  }
+  return "?";
+}
+
+ToolLineResult followToolLine(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
+                              const Configuration& X_WO, const ArmVector& q_grasp, ToolLine line, Rng& rng,
+                              const RobotContext& context) {
+  REGRIP_CHECK(checker.graspForArm(arm, grasp), "grasp is not for this arm");
+  const auto& model = checker.model();
+  const auto& chain = model.arm(arm).chain;
+  const Grasp& g = checker.grasps().grasps[grasp];
+  const GripperTranslation& t = line == ToolLine::kApproach ? g.pre_grasp_approach : g.post_grasp_retreat;
+  // The tool's offset from its grasp pose per metre along the line, in the tool
+  // frame: the approach comes from behind (against its direction), the retreat
+  // leaves along its direction.
+  const Eigen::Vector3d away = line == ToolLine::kApproach ? Eigen::Vector3d(-t.direction) : t.direction;
+  const Configuration X_BT = checker.toolTarget(arm, grasp, X_WO);
+  ToolLineResult out;
+  out.desired_distance = t.desired_distance;
+  out.min_distance = t.min_distance;
+  const robot::HoldingArms others = applyContext(checker, ws, arm, context);
+  const robot::HoldingArms at_grasp = others;  // applyContext added `arm`: its touch contact at the grasp
+  robot::HoldingArms off_grasp = context.holding;
+  robot::setGripperOpening(model, arm, g.pre_grasp_opening, ws.robot);
+  std::vector<ArmVector> walk{q_grasp};
+  auto finish = [&](LineStatus status) {
+    out.status = status;
+    if (line == ToolLine::kApproach) std::reverse(walk.begin(), walk.end());
+    out.waypoints = std::move(walk);
+    return out;
+  };
+  // The grasp state with the gripper open: every pair (the other arms' joints come
+  // from the context and were not checked yet), touch contact allowed.
+  robot::setArm(model, arm, q_grasp, ws.robot);
+  robot::updateKinematics(model, checker.robotPose(), ws.robot);
+  if (const auto c = checker.collision().check(ws.robot, &X_WO, at_grasp); !c.free) {
+    out.hit = c;
+    return finish(LineStatus::kCollision);
+  }
+  const int n = t.desired_distance > 0 ? std::max(1, int(std::ceil(t.desired_distance / checker.resolution()))) : 0;
+  for (int k = 1; k <= n; ++k) {
+    const double d = t.desired_distance * k / n;
+    const Configuration X_BT_k = X_BT * Configuration(d * away, Eigen::Quaterniond::Identity());
+    const robot::IkResult ik = robot::trackIk(chain, X_BT_k, walk.back(), checker.params().ik);
+    if (!ik.solved()) {
+      const auto cold = robot::solveIk(chain, X_BT_k, walk.back(), rng, checker.params().ik);
+      return finish(cold.solved() ? LineStatus::kIkJump : LineStatus::kNoIk);
+    }
+    robot::setArm(model, arm, ik.q, ws.robot);
+    robot::updateKinematics(model, checker.robotPose(), ws.robot);
+    // Off the grasp the open gripper may not touch the object; only the pairs this
+    // arm changes are new since the grasp state.
+    if (const auto c = checker.collision().check(ws.robot, &X_WO, off_grasp, arm); !c.free) {
+      out.hit = c;
+      return finish(LineStatus::kCollision);
+    }
+    walk.push_back(ik.q);
+    out.distance = d;
+  }
+  return finish(LineStatus::kOk);
 }
 
 }  // namespace regrip::grasps

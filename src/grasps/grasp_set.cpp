@@ -6,6 +6,7 @@
 
 #include "../scene/detail/yaml_reader.hpp"
 #include "regrip/core/error.hpp"
+#include "regrip/core/hash.hpp"
 
 namespace regrip::grasps {
 
@@ -34,15 +35,6 @@ double readOpening(const Reader& r) {
   return o;
 }
 
-// FNV-1a, 64 bit: stable across platforms and runs.
-std::uint64_t fnv(const std::string& s, std::uint64_t h = 1469598103934665603ULL) {
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 }  // namespace
 
 bool Grasp::forArm(const std::string& arm) const {
@@ -67,15 +59,15 @@ std::string GraspSet::hash() const {
     for (const auto& a : g.arms) text += " " + a;
     text += "\n";
   }
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv(text)));
-  return buf;
+  return Fnv1a().add(text).hex();
 }
 
 GraspSet loadGraspSet(const std::filesystem::path& file) {
   const Reader top = Reader::loadFile(file.string());
   top.onlyKeys({"format", "object", "grasps"});
   const std::string f = top["format"].string();
-  if (f != kGraspsFormat) top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGraspsFormat + "')");
+  if (f != kGraspsFormat)
+    top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGraspsFormat + "')");
   GraspSet set;
   set.file = file;
   set.object = top["object"].string();
@@ -117,8 +109,9 @@ void validateGraspSet(const GraspSet& set, const robot::RobotModel& model) {
     for (const auto& arm : model.arms()) {
       if (!g.forArm(arm.name) || arm.gripper_variable < 0) continue;
       if (g.pre_grasp_opening > arm.max_opening + 1e-12)
-        throw InputError(file, field + ".pre_grasp_posture.opening",
-                         "wider than arm '" + arm.name + "''s gripper opens (" + std::to_string(arm.max_opening) + " m)");
+        throw InputError(
+            file, field + ".pre_grasp_posture.opening",
+            "wider than arm '" + arm.name + "''s gripper opens (" + std::to_string(arm.max_opening) + " m)");
     }
   }
 }

@@ -17,8 +17,8 @@ inline fcl::Transform3d toFcl(const Frame& X) {
   return T;
 }
 
-inline bool fclCollide(const fcl::CollisionGeometry<double>* a, const Frame& X_a, const fcl::CollisionGeometry<double>* b,
-                       const Frame& X_b) {
+inline bool fclCollide(const fcl::CollisionGeometry<double>* a, const Frame& X_a,
+                       const fcl::CollisionGeometry<double>* b, const Frame& X_b) {
   // The geometry-level fcl::collide keeps no state: safe from many threads.
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
@@ -37,6 +37,11 @@ std::pair<Eigen::Vector3d, double> boundingSphere(const geometry::Mesh& m) {
 }
 
 }  // namespace
+
+HoldingArms HoldingArms::with(int arm) const {
+  REGRIP_CHECK(arm >= 0 && arm < 32, "arm index outside [0, 32) in HoldingArms");
+  return HoldingArms{mask | (1u << arm)};
+}
 
 bool linksCollide(const RobotModel& model, const Workspace& ws, int a, int b) {
   for (const auto& pa : model.links()[a].collision) {
@@ -68,7 +73,11 @@ RobotCollisionChecker::RobotCollisionChecker(std::shared_ptr<const RobotModel> m
     std::vector<char> moves(links.size(), 0);
     for (int l : arm.moved_links) moves[l] = 1;
     arm_moves_link_.push_back(std::move(moves));
+    std::vector<int> touch = arm.touch_links;
+    std::sort(touch.begin(), touch.end());
+    arm_touch_links_.push_back(std::move(touch));
   }
+  REGRIP_CHECK(model_->arms().size() <= 32, "HoldingArms holds at most 32 arms");
 }
 
 bool RobotCollisionChecker::linkHits(const Workspace& ws, int link, const Body& body, const Frame& X_WB,
@@ -81,7 +90,7 @@ bool RobotCollisionChecker::linkHits(const Workspace& ws, int link, const Body& 
   return false;
 }
 
-CollisionReport RobotCollisionChecker::check(const Workspace& ws, const Configuration* X_WO, int holding_arm,
+CollisionReport RobotCollisionChecker::check(const Workspace& ws, const Configuration* X_WO, HoldingArms holding,
                                              int moving_arm) const {
   const auto& links = model_->links();
   const std::vector<char>* moves = moving_arm >= 0 ? &arm_moves_link_.at(moving_arm) : nullptr;
@@ -101,9 +110,16 @@ CollisionReport RobotCollisionChecker::check(const Workspace& ws, const Configur
   if (X_WO && object_) {
     const Frame X_WO_f(*X_WO);
     const Eigen::Vector3d c_W = X_WO_f.p + X_WO_f.R * object_->center;
-    const std::vector<int>* touch = holding_arm >= 0 ? &model_->arm(holding_arm).touch_links : nullptr;
+    // A link is exempt only as a touch link of an arm that holds the object: the
+    // palm and the upper arm of a holding arm are checked like any other link.
+    auto touching = [&](int l) {
+      for (std::size_t a = 0; a < arm_touch_links_.size(); ++a)
+        if (holding.has(int(a)) && std::binary_search(arm_touch_links_[a].begin(), arm_touch_links_[a].end(), l))
+          return true;
+      return false;
+    };
     for (int l : collision_links_) {
-      if (touch && std::find(touch->begin(), touch->end(), l) != touch->end()) continue;
+      if (!holding.empty() && touching(l)) continue;
       if (linkHits(ws, l, *object_, X_WO_f, c_W)) return {false, links[l].name, object_->name};
     }
   }

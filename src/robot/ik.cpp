@@ -1,10 +1,10 @@
 #include "regrip/robot/ik.hpp"
 
 #include <Eigen/Cholesky>
-#include <time.h>
-
-#include <cstdint>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "regrip/core/error.hpp"
 
@@ -94,15 +94,6 @@ bool descend(const KinematicChain& chain, const Target& t, const IkParams& P, It
   return converged(it, P);
 }
 
-// The calling thread's CPU time [s]. The IK budget is CPU time, not wall time: on
-// a loaded machine a solve preempted for a few milliseconds would otherwise give up
-// after one attempt (measured: 0.3 % of cold solves at load 4 on 2 cores).
-inline double threadSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
 inline Target targetOf(const Configuration& X) { return {X.q.normalized().toRotationMatrix(), X.p}; }
 
 IkResult finish(const Iterate& it, IkStatus status, int iterations, int attempts) {
@@ -121,16 +112,19 @@ IkResult finish(const Iterate& it, IkStatus status, int iterations, int attempts
 void IkParams::validate() const {
   REGRIP_CHECK(position_tolerance > 0 && orientation_tolerance > 0, "IK tolerances must be positive");
   REGRIP_CHECK(max_iterations > 0 && max_attempts > 0, "IK iteration and attempt budgets must be positive");
-  REGRIP_CHECK(time_budget_s > 0, "IK time budget must be positive");
+  REGRIP_CHECK(wall_guard_s > 0, "IK wall-time guard must be positive");
   REGRIP_CHECK(max_joint_step > 0, "IK joint-step bound must be positive");
   REGRIP_CHECK(initial_damping > 0, "IK damping must be positive");
 }
 
 const char* toString(IkStatus s) {
   switch (s) {
-    case IkStatus::kSolved: return "solved";
-    case IkStatus::kNoSolution: return "no IK solution";
-    case IkStatus::kJump: return "IK jump";
+    case IkStatus::kSolved:
+      return "solved";
+    case IkStatus::kNoSolution:
+      return "no IK solution";
+    case IkStatus::kJump:
+      return "IK jump";
   }
   return "?";
 }
@@ -138,7 +132,11 @@ const char* toString(IkStatus s) {
 IkResult solveIk(const KinematicChain& chain, const Configuration& X_BT, const ArmVector& seed, Rng& rng,
                  const IkParams& P) {
   const Target t = targetOf(X_BT);
-  const double deadline = threadSeconds() + P.time_budget_s;
+  // The attempt count ends the solve; the wall clock only guards against runaway
+  // work (IkParams::wall_guard_s), so the answer does not depend on the machine.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point guard =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(P.wall_guard_s));
   Iterate it, best;
   best.cost = std::numeric_limits<double>::infinity();
   int iterations = 0;
@@ -150,13 +148,16 @@ IkResult solveIk(const KinematicChain& chain, const Configuration& X_BT, const A
       return finish(it, IkStatus::kSolved, iterations, attempt);
     }
     if (it.cost < best.cost) best = it;
-    if (threadSeconds() > deadline) return finish(best, IkStatus::kNoSolution, iterations, attempt);
+    if (attempt < P.max_attempts && Clock::now() > guard) {
+      IkResult r = finish(best, IkStatus::kNoSolution, iterations, attempt);
+      r.guard_fired = true;
+      return r;
+    }
   }
   return finish(best, IkStatus::kNoSolution, iterations, P.max_attempts);
 }
 
-IkResult trackIk(const KinematicChain& chain, const Configuration& X_BT, const ArmVector& previous,
-                 const IkParams& P) {
+IkResult trackIk(const KinematicChain& chain, const Configuration& X_BT, const ArmVector& previous, const IkParams& P) {
   const Target t = targetOf(X_BT);
   Iterate it;
   it.q = chain.clamp(previous);

@@ -78,7 +78,10 @@ class ModelBuilder {
 
   std::shared_ptr<const RobotModel> build(const fs::path& groups) {
     parseUrdf();
-    if (!groups.empty()) readGroups(groups);
+    if (!groups.empty()) {
+      m_->groups_file_ = groups;
+      readGroups(groups);
+    }
     deriveAllowedCollisions();
     return std::move(m_);
   }
@@ -253,6 +256,8 @@ class ModelBuilder {
         const auto& um = static_cast<const urdf::Mesh&>(*c.geometry);
         p.kind = CollisionPrimitive::Kind::kMesh;
         const fs::path path = resolveMesh(um.filename, field + ".mesh.filename");
+        if (std::find(m_->mesh_files_.begin(), m_->mesh_files_.end(), path) == m_->mesh_files_.end())
+          m_->mesh_files_.push_back(path);
         try {
           mesh = geometry::loadMesh(path, 1.0);
         } catch (const InputError& e) {
@@ -335,23 +340,38 @@ class ModelBuilder {
     if (m_->armIndex(arm.name) >= 0) r["name"].fail("duplicate arm name '" + arm.name + "'");
     arm.base_link = linkOf(r["base_link"]);
     arm.tip_link = linkOf(r["tip_link"]);
-    // Path tip -> base through parent joints.
+    const std::vector<int> path = chainPath(r, arm);
+    buildChain(r, path, arm);
+    if (r.has("gripper")) readGripper(r["gripper"], arm);
+    readHome(r, arm);
+    m_->arms_.push_back(std::move(arm));
+  }
+
+  // The joints from base_link down to tip_link, base first; the base must be
+  // rigidly attached to the root, so its pose does not depend on any other joint
+  // (IK targets are expressed in it).
+  std::vector<int> chainPath(const Reader& r, const Arm& arm) const {
     std::vector<int> path;
     int l = arm.tip_link;
     while (l != arm.base_link) {
       const int j = m_->links_[l].parent_joint;
-      if (j < 0) r["tip_link"].fail("link '" + m_->links_[arm.tip_link].name + "' is not below base_link '" +
-                                    m_->links_[arm.base_link].name + "'");
+      if (j < 0)
+        r["tip_link"].fail("link '" + m_->links_[arm.tip_link].name + "' is not below base_link '" +
+                           m_->links_[arm.base_link].name + "'");
       path.push_back(j);
       l = m_->joints_[j].parent;
     }
     std::reverse(path.begin(), path.end());
-    // The chain's base must be rigidly attached to the root, so its pose does not
-    // depend on any other joint (IK targets are expressed in it).
     for (int b = arm.base_link; m_->links_[b].parent_joint >= 0; b = m_->joints_[m_->links_[b].parent_joint].parent)
       if (m_->joints_[m_->links_[b].parent_joint].type != JointType::kFixed)
         r["base_link"].fail("must be rigidly attached to the root link (joint '" +
                             m_->joints_[m_->links_[b].parent_joint].name + "' moves it)");
+    return path;
+  }
+
+  // The kinematic chain of the path's actuated joints (fixed joints folded into
+  // the next one's X_prev), the arm's variables and the links its joints move.
+  void buildChain(const Reader& r, const std::vector<int>& path, Arm& arm) const {
     std::vector<ChainJoint> chain;
     Frame pending;  // fixed transforms since the last actuated joint
     for (int j : path) {
@@ -377,40 +397,38 @@ class ModelBuilder {
                          std::to_string(kMaxArmDof) + " are supported");
     arm.chain = KinematicChain(std::move(chain), pending);
     // Links moved by the chain: the subtree below its first actuated joint.
-    int first = -1;
-    for (int j : path)
-      if (m_->joints_[j].type != JointType::kFixed) {
-        first = j;
-        break;
-      }
-    collectSubtree(m_->joints_[first].child, arm.moved_links);
-    if (r.has("gripper")) {
-      const Reader g = r["gripper"];
-      g.onlyKeys({"joint", "joint_per_opening", "touch_links"});
-      const std::string jn = g["joint"].string();
-      const int j = m_->jointIndex(jn);
-      if (j < 0) g["joint"].fail("no joint '" + jn + "' in " + file_);
-      if (m_->joints_[j].variable < 0) g["joint"].fail("joint '" + jn + "' is fixed or a mimic joint");
-      if (std::find(arm.variables.begin(), arm.variables.end(), m_->joints_[j].variable) != arm.variables.end())
-        g["joint"].fail("joint '" + jn + "' belongs to the arm chain");
-      arm.gripper_variable = m_->joints_[j].variable;
-      arm.joint_per_opening = g.has("joint_per_opening") ? g["joint_per_opening"].positive() : 0.5;
-      arm.max_opening = m_->joints_[j].upper / arm.joint_per_opening;
-      if (g.has("touch_links")) {
-        const Reader t = g["touch_links"];
-        for (std::size_t i = 0; i < t.size(); ++i) arm.touch_links.push_back(linkOf(t[i]));
-      }
+    const auto first =
+        std::find_if(path.begin(), path.end(), [&](int j) { return m_->joints_[j].type != JointType::kFixed; });
+    collectSubtree(m_->joints_[*first].child, arm.moved_links);
+  }
+
+  void readGripper(const Reader& g, Arm& arm) const {
+    g.onlyKeys({"joint", "joint_per_opening", "touch_links"});
+    const std::string jn = g["joint"].string();
+    const int j = m_->jointIndex(jn);
+    if (j < 0) g["joint"].fail("no joint '" + jn + "' in " + file_);
+    if (m_->joints_[j].variable < 0) g["joint"].fail("joint '" + jn + "' is fixed or a mimic joint");
+    if (std::find(arm.variables.begin(), arm.variables.end(), m_->joints_[j].variable) != arm.variables.end())
+      g["joint"].fail("joint '" + jn + "' belongs to the arm chain");
+    arm.gripper_variable = m_->joints_[j].variable;
+    arm.joint_per_opening = g.has("joint_per_opening") ? g["joint_per_opening"].positive() : 0.5;
+    arm.max_opening = m_->joints_[j].upper / arm.joint_per_opening;
+    if (g.has("touch_links")) {
+      const Reader t = g["touch_links"];
+      for (std::size_t i = 0; i < t.size(); ++i) arm.touch_links.push_back(linkOf(t[i]));
     }
-    if (r.has("home")) {
-      const Reader h = r["home"];
-      if (int(h.size()) != arm.chain.dof())
-        h.fail("expected " + std::to_string(arm.chain.dof()) + " joint values (the chain's joints, base to tip)");
-      for (int i = 0; i < arm.chain.dof(); ++i) arm.home[i] = h[std::size_t(i)].number();
-      if (!arm.chain.withinLimits(arm.home)) h.fail("outside the joint limits");
-    } else {
+  }
+
+  static void readHome(const Reader& r, Arm& arm) {
+    if (!r.has("home")) {
       arm.home = arm.chain.middle();
+      return;
     }
-    m_->arms_.push_back(std::move(arm));
+    const Reader h = r["home"];
+    if (int(h.size()) != arm.chain.dof())
+      h.fail("expected " + std::to_string(arm.chain.dof()) + " joint values (the chain's joints, base to tip)");
+    for (int i = 0; i < arm.chain.dof(); ++i) arm.home[i] = h[std::size_t(i)].number();
+    if (!arm.chain.withinLimits(arm.home)) h.fail("outside the joint limits");
   }
 
   void collectSubtree(int link, std::vector<int>& out) const {
@@ -518,6 +536,24 @@ Eigen::VectorXd RobotModel::defaultVariables() const {
   for (const auto& arm : arms_)
     for (std::size_t i = 0; i < arm.variables.size(); ++i) q[arm.variables[i]] = arm.home[int(i)];
   return q;
+}
+
+std::vector<int> gripperLinks(const RobotModel& model, int arm_index) {
+  const Arm& arm = model.arm(arm_index);
+  if (arm.chain.dof() == 0) return {};
+  const int last = model.jointIndex(arm.chain.joint(arm.chain.dof() - 1).name);
+  if (last < 0) return {};
+  std::vector<char> in(model.links().size(), 0);
+  in[std::size_t(model.joints()[last].child)] = 1;
+  // jointOrder() puts every parent link before its children: one pass marks the subtree.
+  for (int j : model.jointOrder()) {
+    const auto& J = model.joints()[j];
+    if (in[std::size_t(J.parent)]) in[std::size_t(J.child)] = 1;
+  }
+  std::vector<int> out;
+  for (int l = 0; l < int(model.links().size()); ++l)
+    if (in[std::size_t(l)] && model.links()[l].hasCollision()) out.push_back(l);
+  return out;
 }
 
 Configuration RobotModel::linkPose(const Eigen::VectorXd& q, int link) const {

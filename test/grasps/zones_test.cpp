@@ -1,8 +1,11 @@
-// Zone values on a hand-made roadmap equal the feasible lengths computed directly.
+// Zone values on hand-made roadmaps: a zone cut short by an obstacle at a distance
+// known from the geometry, the minimum over a vertex's edges, zero where the grasp
+// is infeasible or the vertex has no edges, and independence of the schedule.
+#include "regrip/grasps/zones.hpp"
+
 #include <gtest/gtest.h>
 
 #include "fixture.hpp"
-#include "regrip/grasps/zones.hpp"
 
 namespace regrip::grasps {
 namespace {
@@ -20,10 +23,11 @@ class Zones : public ::testing::Test {
     R.col(0) = Vector3d(0, -1, 0);
     R.col(1) = Vector3d(0, 0, 1);
     R.col(2) = R.col(0).cross(R.col(1));
-    const Configuration X0 = Configuration(Vector3d(0, 0.15, 0), Eigen::Quaterniond(R)) * set_.grasps[0].grasp_pose.inverse();
+    const Configuration X0 =
+        Configuration(Vector3d(0, 0.15, 0), Eigen::Quaterniond(R)) * set_.grasps[0].grasp_pose.inverse();
     auto moved = [&](const Vector3d& d) { return Configuration(X0.p + d, X0.q); };
     graph_.addVertex(X0);
-    graph_.addVertex(moved({0, -0.2, 0}));   // through the card
+    graph_.addVertex(moved({0, -0.2, 0}));  // through the card
     graph_.addVertex(moved({0.05, 0, 0}));
     graph_.addVertex(moved({0, 0, 0.04}));
     graph_.addVertex(moved({0.3, 0.3, 0.3}));  // isolated
@@ -32,46 +36,33 @@ class Zones : public ::testing::Test {
     graph_.addEdge(0, 3);
     graph_.addEdge(2, 3);
   }
-  double direct(roadmap::VertexId v, int arm, int g, std::uint64_t seed) const {
-    GraspWorkspace ws(*checker_);
-    Rng rng(zoneSeed(seed, v, arm, g));
-    const auto at = checkAtPose(*checker_, ws, arm, g, graph_.vertex(v), rng);
-    if (!at.feasible || graph_.neighbours(v).empty()) return 0.0;
-    double z = std::numeric_limits<double>::infinity();
-    for (const auto& [nb, e] : graph_.neighbours(v))
-      z = std::min(z, followPath(*checker_, ws, arm, g, {graph_.vertex(v), graph_.vertex(nb)}, 0.0, at.q, rng).distance);
-    return z;
-  }
   GraspSet set_;
   std::unique_ptr<GraspChecker> checker_;
   roadmap::Graph graph_{Metric(0.05)};
 };
 
-TEST_F(Zones, ComputedZonesEqualTheFeasibleLengthsComputedDirectly) {
+TEST_F(Zones, ProgressBatchesAndScheduleIndependence) {
   ZoneParams params;
   params.threads = 1;
   params.batch_vertices = 2;
   std::vector<std::pair<std::size_t, std::size_t>> progress;
-  const ZoneResult r = computeZones(*checker_, graph_, {}, params,
-                                    [&](std::size_t d, std::size_t t) { progress.push_back({d, t}); });
+  const ZoneResult r = computeZones(*checker_, graph_, {}, params, [&](std::size_t d, std::size_t t) {
+    progress.push_back({d, t});
+  });
   ASSERT_FALSE(r.cancelled);
   ASSERT_EQ(r.records.size(), 5u * 2 * 3);
   int nonzero = 0;
   for (const auto& z : r.records) {
-    EXPECT_NEAR(z.length, direct(z.vertex, z.arm, z.grasp, params.seed), 1e-12)
-        << "vertex " << z.vertex << " arm " << z.arm << " grasp " << z.grasp;
     nonzero += z.length > 0;
-    if (z.vertex == 4) {
-      EXPECT_EQ(z.length, 0.0);  // no edges
-    }
+    if (z.vertex == 4) EXPECT_EQ(z.length, 0.0);  // no edges
   }
   EXPECT_GT(nonzero, 0);
-  // Vertex 0, aligned_194, left arm: feasible, and no longer than its shortest edge.
+  // Vertex 0, aligned_194, left arm: feasible (the tool 15 cm in front of the card),
+  // and cut by its edge into the card where the fingertips (15 mm beyond the tool)
+  // meet the card's face (1.5 mm): 0.15 - 0.015 - 0.0015; the other edges (5 and
+  // 4 cm, free, see feasibility_test) are shorter still, so z = 0.04, the shortest.
   for (const auto& z : r.records)
-    if (z.vertex == 0 && z.arm == 0 && z.grasp == 0) {
-      EXPECT_GT(z.length, 0.0);
-      EXPECT_LE(z.length, 0.04 + 1e-12);
-    }
+    if (z.vertex == 0 && z.arm == 0 && z.grasp == 0) EXPECT_NEAR(z.length, 0.04, 1e-12);
   EXPECT_EQ(progress.back(), std::make_pair(std::size_t(5), std::size_t(5)));
   EXPECT_EQ(progress.size(), 3u);  // batches of 2
 
@@ -80,6 +71,47 @@ TEST_F(Zones, ComputedZonesEqualTheFeasibleLengthsComputedDirectly) {
   const ZoneResult r2 = computeZones(*checker_, graph_, {}, params);
   ASSERT_EQ(r2.records.size(), r.records.size());
   for (std::size_t i = 0; i < r.records.size(); ++i) EXPECT_EQ(r2.records[i].length, r.records[i].length);
+}
+
+TEST(ZoneCut, AZoneIsCutShortByAnObstacleAtAKnownDistance) {
+  // aligned_194's tool faces the card 15 cm in front of it (tool z = world -x), the
+  // gripper closed on the ring. Vertex 0 has two edges: 3 cm straight up (free) and
+  // 5 cm along world +x, across which a wall stands whose face is D = 2 cm beyond
+  // the palm's +x face (the palm spans +-0.025 m along tool z, URDF box
+  // 0.09 x 0.09 x 0.05; the closed fingers +-0.01 m). Carrying the object along +x,
+  // the palm meets the wall after D, so z(x0, g) = min(0.03, D) = D, within the
+  // motion resolution.
+  const auto& b = test::Bundled::get();
+  const GraspSet set = test::subset(b.robot.grasps, {"aligned_194"});
+  const double D = 0.02;
+  collision::CollisionWorld world = b.puzzle.scene.world();
+  world.addFixed("wall", geometry::Shape::box(Vector3d(0.02, 0.10, 0.12)),
+                 Configuration(Vector3d(0.025 + D + 0.01, 0.21, 0.0), Eigen::Quaterniond::Identity()), true);
+  const GraspChecker checker(b.robot.model, b.robot.X_WR, world, set);
+  Eigen::Matrix3d R;
+  R.col(0) = Vector3d(0, -1, 0);
+  R.col(1) = Vector3d(0, 0, 1);
+  R.col(2) = R.col(0).cross(R.col(1));
+  const Configuration X0 =
+      Configuration(Vector3d(0, 0.15, 0), Eigen::Quaterniond(R)) * set.grasps[0].grasp_pose.inverse();
+  roadmap::Graph graph{Metric(0.05)};
+  graph.addVertex(X0);
+  graph.addVertex(Configuration(X0.p + Vector3d(0, 0, 0.03), X0.q));
+  graph.addVertex(Configuration(X0.p + Vector3d(0.05, 0, 0), X0.q));
+  graph.addEdge(0, 1);
+  graph.addEdge(0, 2);
+  const ZoneResult r = computeZones(checker, graph, {0});
+  bool seen = false;
+  for (const auto& z : r.records)
+    if (z.arm == 0 && z.grasp == 0) {
+      EXPECT_NEAR(z.length, D, checker.resolution() + 1e-9);
+      seen = true;
+    }
+  EXPECT_TRUE(seen);
+  // Without the wall the same zone is the shorter, free edge.
+  const GraspChecker free_checker(b.robot.model, b.robot.X_WR, b.puzzle.scene.world(), set);
+  for (const auto& z : computeZones(free_checker, graph, {0}).records)
+    if (z.arm == 0 && z.grasp == 0) EXPECT_NEAR(z.length, 0.03, 1e-12);
 }
 
 TEST_F(Zones, SubsetsAndCancellation) {

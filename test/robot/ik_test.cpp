@@ -1,7 +1,8 @@
 // IK round trips, tracking continuity, the jump and no-solution reports.
+#include "regrip/robot/ik.hpp"
+
 #include <gtest/gtest.h>
 
-#include "regrip/robot/ik.hpp"
 #include "regrip/robot/model.hpp"
 #include "test_util.hpp"
 
@@ -41,12 +42,47 @@ TEST(Ik, UnreachableTargetReportsNoSolutionWithinBudget) {
   Rng rng(1);
   IkParams P;
   P.max_attempts = 20;
-  P.time_budget_s = 60.0;  // the attempt limit, not the machine's speed, must end the solve
+  P.wall_guard_s = 60.0;  // the attempt limit, not the machine's speed, must end the solve
   const Configuration far(Eigen::Vector3d(3, 0, 0), Eigen::Quaterniond::Identity());
   const IkResult r = solveIk(chain, far, chain.middle(), rng, P);
   EXPECT_EQ(r.status, IkStatus::kNoSolution);
   EXPECT_EQ(r.attempts, 20);
   EXPECT_GT(r.position_error, 1.0);
+  EXPECT_FALSE(r.guard_fired);
+}
+
+TEST(Ik, IdenticalFailingColdSolvesUseTheSameAttemptsAtTheDefaults) {
+  // Deterministic budget: at the default parameters a failing cold solve ends on
+  // max_attempts, not on the clock, so two identical solves spend the same number
+  // of restarts and give the same answer (the former CPU-time budget gave 109 to 113).
+  const auto model = RobotModel::load(test::pr2Urdf(), test::pr2Groups());
+  const auto& chain = model->arm(0).chain;
+  const IkParams P;
+  const Configuration far(Eigen::Vector3d(3, 0, 0), Eigen::Quaterniond::Identity());
+  Rng rng_a(7), rng_b(7);
+  const IkResult a = solveIk(chain, far, chain.middle(), rng_a, P);
+  const IkResult b = solveIk(chain, far, chain.middle(), rng_b, P);
+  EXPECT_EQ(a.status, IkStatus::kNoSolution);
+  EXPECT_EQ(a.attempts, P.max_attempts);
+  EXPECT_EQ(b.attempts, a.attempts);
+  EXPECT_EQ(b.iterations, a.iterations);
+  EXPECT_EQ(b.q, a.q);
+  EXPECT_FALSE(a.guard_fired);
+  EXPECT_FALSE(b.guard_fired);
+}
+
+TEST(Ik, TheWallTimeGuardEndsRunawayWorkAndSaysSo) {
+  const auto model = RobotModel::load(test::pr2Urdf(), test::pr2Groups());
+  const auto& chain = model->arm(0).chain;
+  Rng rng(1);
+  IkParams P;
+  P.max_attempts = 1 << 30;  // runaway: would take hours
+  P.wall_guard_s = 1e-9;     // fires after the first attempt
+  const Configuration far(Eigen::Vector3d(3, 0, 0), Eigen::Quaterniond::Identity());
+  const IkResult r = solveIk(chain, far, chain.middle(), rng, P);
+  EXPECT_EQ(r.status, IkStatus::kNoSolution);
+  EXPECT_TRUE(r.guard_fired);
+  EXPECT_LT(r.attempts, P.max_attempts);
 }
 
 TEST(Ik, TrackingFollowsASmoothPathWithoutJumps) {

@@ -7,6 +7,12 @@
 // object path at the scene's motion-check resolution with tracking IK and says how
 // far the grasp can be used and why it stopped.
 //
+// Several arms at once (docs/robot.md, "Feasibility"): a RobotContext gives the
+// rest of the robot, the other arms' joints and which of them hold the object, so
+// a hand-off can be checked with both arms on the object, and followToolLine
+// checks the straight approach to a grasp and the retreat from it
+// (moveit_msgs/Grasp's pre_grasp_approach and post_grasp_retreat).
+//
 // A GraspChecker is immutable and shared by all threads; each thread has its own
 // GraspWorkspace (STYLE.md 4).
 #include <cstdint>
@@ -16,6 +22,7 @@
 #include <vector>
 
 #include "regrip/collision/world.hpp"
+#include "regrip/core/path.hpp"
 #include "regrip/core/rng.hpp"
 #include "regrip/grasps/grasp_set.hpp"
 #include "regrip/robot/collision.hpp"
@@ -76,7 +83,21 @@ class GraspChecker {
   std::vector<std::vector<char>> for_arm_;
 };
 
-/// Per-thread scratch: the robot's joint vector (other arms at home) and link poses.
+/// The rest of the robot while one arm is checked: what the other arms do.
+/// Default: every arm at home, grippers as in the model's default, nothing held
+/// (what feasibility assumed before several arms were supported).
+struct RobotContext {
+  /// The full joint vector (RobotModel's variables): the other arms' joints and
+  /// grippers. Empty: GraspChecker::homeVariables(). The checked arm's chain and
+  /// gripper joints in it are overwritten.
+  Eigen::VectorXd q;
+  /// Other arms holding the object at their grasps (their touch links may touch
+  /// it; the checked arm is added to the set while it holds). Must not contain
+  /// the checked arm.
+  robot::HoldingArms holding;
+};
+
+/// Per-thread scratch: the robot's joint vector and link poses.
 struct GraspWorkspace {
   explicit GraspWorkspace(const GraspChecker& checker) : robot(checker.model()) {}
   robot::Workspace robot;
@@ -84,19 +105,24 @@ struct GraspWorkspace {
 
 struct [[nodiscard]] PoseFeasibility {
   bool feasible = false;
-  Stop reason = Stop::kNoIk;  ///< kNoIk or kCollision when infeasible
+  Stop reason = Stop::kNoIk;                      ///< kNoIk or kCollision when infeasible
   robot::ArmVector q = robot::ArmVector::Zero();  ///< the arm's joints when feasible
   robot::CollisionReport hit;                     ///< the last collision found, when kCollision
 };
 
-/// Is `grasp` feasible for `arm` with the object at X_WO (other arms at home)?
+/// Is `grasp` feasible for `arm` with the object at X_WO and the rest of the robot
+/// as in `context`? Every link is checked: against the scene and obstacles, the
+/// other arms at their context joints, and the object (only the touch links of
+/// `arm` and of the context's holding arms may touch it). With another arm holding
+/// in the context this is the hand-off test: the incoming grasp is feasible while
+/// the outgoing arm holds, and the arms do not collide.
 PoseFeasibility checkAtPose(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
-                            const Configuration& X_WO, Rng& rng);
+                            const Configuration& X_WO, Rng& rng, const RobotContext& context = {});
 
 struct [[nodiscard]] PathFeasibility {
   Stop stop = Stop::kNoIk;
-  double distance = 0;  ///< how far [metric units] from the start point the grasp was used
-  int states = 0;       ///< states checked after the start
+  double distance = 0;                            ///< how far [metric units] from the start point the grasp was used
+  int states = 0;                                 ///< states checked after the start
   robot::ArmVector q = robot::ArmVector::Zero();  ///< the arm at the last usable state
   robot::CollisionReport hit;                     ///< when kCollision
 };
@@ -105,19 +131,76 @@ struct [[nodiscard]] PathFeasibility {
 /// [metric units along the path] with the arm at q_start (feasible there, e.g. from
 /// checkAtPose), stepping at most checker.resolution() with tracking IK and a
 /// collision check at every state, up to `max_distance` from the start.
-/// `rng` is used only to tell kNoIk from kIkJump (a cold solve) when tracking fails.
+/// `rng` is used only to tell kNoIk from kIkJump (a cold solve) when tracking fails:
+/// kIkJump when a solution exists but not within the joint-step bound of the last
+/// one, kNoIk when there is none. The other arms stay at their `context` joints;
+/// at every state the pairs that the moving arm can change are checked, and every
+/// link against the object (the rest was checked at the start, by checkAtPose).
 PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
                            const std::vector<Configuration>& path, double start, const robot::ArmVector& q_start,
-                           Rng& rng, double max_distance = std::numeric_limits<double>::infinity());
+                           Rng& rng, double max_distance = std::numeric_limits<double>::infinity(),
+                           const RobotContext& context = {});
 
 /// checkAtPose at the start point, then followPath from there; distance 0 and the
 /// reason when the grasp is infeasible at the start.
 PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
                            const std::vector<Configuration>& path, double start, Rng& rng,
-                           double max_distance = std::numeric_limits<double>::infinity());
+                           double max_distance = std::numeric_limits<double>::infinity(),
+                           const RobotContext& context = {});
 
-/// The configuration `s` [metric units] along the polyline (clamped to its ends).
-Configuration pointAlong(const Metric& metric, const std::vector<Configuration>& path, double s);
-double pathLength(const Metric& metric, const std::vector<Configuration>& path);
+// ---- straight tool lines: approach and retreat ---------------------------------------
+
+/// Which straight line of a grasp (moveit_msgs/Grasp, grasp_set.hpp).
+enum class ToolLine {
+  /// pre_grasp_approach: the tool moves along its direction from the pre-grasp pose
+  /// (the grasp pose moved back by desired_distance against the direction) to the grasp.
+  kApproach,
+  /// post_grasp_retreat: the tool moves from the grasp out along its direction by
+  /// desired_distance.
+  kRetreat,
+};
+const char* toString(ToolLine l);
+
+enum class LineStatus {
+  kOk,         ///< the whole desired_distance is free
+  kNoIk,       ///< no IK solution at the next state
+  kIkJump,     ///< a solution exists there, but not within the joint-step bound
+  kCollision,  ///< the robot collides at the next state (see `hit`)
+};
+const char* toString(LineStatus s);
+
+struct [[nodiscard]] ToolLineResult {
+  LineStatus status = LineStatus::kOk;
+  /// The arm's joints at each checked state, in the order of the motion: for the
+  /// approach from the furthest free state to the grasp, for the retreat from the
+  /// grasp outwards. The first (approach: last) one is q at the grasp.
+  std::vector<robot::ArmVector> waypoints;
+  /// How far the line is free, from the grasp outwards [m]: desired_distance when
+  /// kOk, else the last free state's distance. Compare it to min_distance for a
+  /// shorter but still acceptable line (moveit_msgs/GripperTranslation).
+  double distance = 0;
+  double desired_distance = 0, min_distance = 0;  ///< [m], from the grasp
+  robot::CollisionReport hit;                     ///< when kCollision
+  bool ok() const { return status == LineStatus::kOk; }
+  /// Free for at least min_distance (the line may then be shortened to `distance`).
+  bool acceptable() const { return ok() || distance >= min_distance; }
+};
+
+/// Checks the straight tool line of `grasp` for `arm`, with the object at X_WO and
+/// the arm at q_grasp on the grasp (e.g. from checkAtPose). The line is walked from
+/// the grasp outwards (where the joints are known) in steps of at most the scene's
+/// resolution [m of tool travel], with tracking IK seeded by the previous state (a
+/// jump or a missing solution ends it, told apart by a cold solve from `rng`). The
+/// gripper is at its pre-grasp opening all along (approaching open, and opened to
+/// release before retreating). Each state is checked against the scene and
+/// obstacles, the other arms at their `context` joints, and the object: at the
+/// grasp itself the arm's touch links may touch it, elsewhere along the line no
+/// link of the arm may (an open gripper off its grasp touches nothing); the
+/// context's holding arms keep their touch contact throughout (a hand-off: the
+/// other arm holds while this one approaches or retreats).
+/// A desired_distance of 0 gives kOk with the grasp state alone.
+ToolLineResult followToolLine(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
+                              const Configuration& X_WO, const robot::ArmVector& q_grasp, ToolLine line, Rng& rng,
+                              const RobotContext& context = {});
 
 }  // namespace regrip::grasps

@@ -6,9 +6,12 @@
 //   - the environment: the fixed bodies of a collision::CollisionWorld (fixed
 //     object, stand, obstacles), at their poses in the world,
 //   - the held object (the world's movable body) at a given pose, except the
-//     touch links of the arm that holds it.
+//     touch links of the arms that hold it (HoldingArms: during a hand-off both
+//     arms hold it, each allowed its own finger contact; every other link of
+//     every arm, the holding ones included, must stay clear of it).
 // A bounding-sphere test per pair skips FCL's narrow phase for pairs far apart.
 // Immutable; check() is const and thread-safe (each thread its own Workspace).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +22,21 @@
 #include "regrip/robot/workspace.hpp"
 
 namespace regrip::robot {
+
+/// The set of arms that hold the object, each allowed its touch-link contact with
+/// it (docs/robot.md, "Robot collision"). A distinct type, not an int, so an arm
+/// index cannot be passed where the set is meant (or the reverse) by accident.
+struct HoldingArms {
+  std::uint32_t mask = 0;  ///< bit i: arm i holds the object
+
+  static HoldingArms none() { return {}; }
+  /// @throws std::logic_error for an arm index outside [0, 32).
+  static HoldingArms of(int arm) { return HoldingArms{}.with(arm); }
+  HoldingArms with(int arm) const;
+  bool has(int arm) const { return arm >= 0 && arm < 32 && (mask >> arm & 1u) != 0; }
+  bool empty() const { return mask == 0; }
+  bool operator==(const HoldingArms&) const = default;
+};
 
 struct [[nodiscard]] CollisionReport {
   bool free = true;
@@ -34,13 +52,15 @@ class RobotCollisionChecker {
   const RobotModel& model() const { return *model_; }
   const std::shared_ptr<const RobotModel>& modelPtr() const { return model_; }
 
-  /// @param ws           the robot after updateKinematics
-  /// @param X_WO         pose of the held object, or nullptr when the object is not checked
-  /// @param holding_arm  arm whose touch links may touch the object (-1: none)
-  /// @param moving_arm   when >= 0, only pairs that this arm's joints can change
-  ///                     are checked, plus every link against the object (which
-  ///                     moves with the grasp): the rest was checked before.
-  CollisionReport check(const Workspace& ws, const Configuration* X_WO = nullptr, int holding_arm = -1,
+  /// @param ws          the robot after updateKinematics
+  /// @param X_WO        pose of the held object, or nullptr when the object is not checked
+  /// @param holding     arms whose touch links may touch the object (their grasp
+  ///                    contact); all their other links, and every link of the
+  ///                    other arms, are checked against it
+  /// @param moving_arm  when >= 0, only pairs that this arm's joints can change
+  ///                    are checked, plus every link against the object (which
+  ///                    moves with the grasp): the rest was checked before.
+  CollisionReport check(const Workspace& ws, const Configuration* X_WO = nullptr, HoldingArms holding = {},
                         int moving_arm = -1) const;
 
   /// The robot's links against the environment only (no self, no object).
@@ -61,8 +81,9 @@ class RobotCollisionChecker {
   std::vector<std::shared_ptr<const collision::CollisionShape>> env_shapes_;
   std::vector<Body> env_;
   std::optional<Body> object_;
-  std::vector<int> collision_links_;                 // links with geometry
+  std::vector<int> collision_links_;               // links with geometry
   std::vector<std::vector<char>> arm_moves_link_;  // [arm][link]
+  std::vector<std::vector<int>> arm_touch_links_;  // [arm]: sorted touch links
 };
 
 /// True when link `a` and link `b` of the workspace's robot overlap (narrow phase only).

@@ -2,7 +2,9 @@
 // Inverse kinematics, our own (shared/DESIGN.md: KDL's LMA breaks next to OMPL,
 // and is slow): Levenberg-Marquardt on the 6x7 geometric Jacobian with adaptive
 // damping, every step clamped into the joint limits, random restarts from a seeded
-// Rng, an iteration and a time budget. And a tracking mode for following a path of
+// Rng, an iteration and an attempt budget (deterministic: the same seed gives the
+// same answer on a fast or a slow machine), and a wall-time guard against runaway
+// work that reports when it fired. And a tracking mode for following a path of
 // tool poses (paper section III-B: "along a trajectory the IK solutions should not
 // jump discontinuously"), seeded by the previous solution, that reports a jump when
 // any joint would move more than a bound.
@@ -19,8 +21,18 @@ struct IkParams {
   double position_tolerance = 1e-5;     ///< [m], tool origin
   double orientation_tolerance = 1e-4;  ///< [rad], tool orientation
   int max_iterations = 40;              ///< LM iterations per attempt (the seed, then each restart)
-  int max_attempts = 200;               ///< the seed plus random restarts (cold solves only)
-  double time_budget_s = 0.005;         ///< CPU time of the calling thread per cold solve; checked between attempts
+  /// The seed plus random restarts (cold solves only): what ends a failing cold
+  /// solve. 110 is what the former 5 ms CPU-time budget allowed on the reference
+  /// machine (109 to 113 restarts per failing solve, docs/robot.md "Kinematics and
+  /// IK"), so a failing solve costs what it did, but the count no longer depends
+  /// on the machine's speed or load.
+  int max_attempts = 110;
+  /// Wall time [s] after which a cold solve stops between attempts even though
+  /// attempts remain, with IkResult::guard_fired set. Only a guard against runaway
+  /// work (a budget of millions of attempts, a stalled machine): at the defaults a
+  /// failing solve takes about 5 ms, 50 times less, so the guard never decides a
+  /// result and results stay deterministic.
+  double wall_guard_s = 0.25;
   /// Tracking: a solution that moves any joint more than this from the previous
   /// solution is a jump [rad for revolute, m for prismatic joints].
   double max_joint_step = 0.3;
@@ -45,12 +57,16 @@ struct [[nodiscard]] IkResult {
   double orientation_error = 0;     ///< [rad]
   int iterations = 0;               ///< LM iterations, all attempts
   int attempts = 0;
+  /// The wall-time guard ended the solve before max_attempts: the answer then
+  /// depends on the machine's speed (a caller may report or retry it).
+  bool guard_fired = false;
   bool solved() const { return status == IkStatus::kSolved; }
 };
 
 /// Cold solve for the tool pose X_BT (tool in the chain's base frame): the first
 /// attempt starts from `seed` (clamped into the limits), later ones from uniform
-/// random joint vectors drawn from `rng`. Continuous joints of the result are
+/// random joint vectors drawn from `rng`, up to params.max_attempts (or until the
+/// wall-time guard fires, see IkParams::wall_guard_s). Continuous joints of the result are
 /// wrapped into [-pi, pi).
 IkResult solveIk(const KinematicChain& chain, const Configuration& X_BT, const ArmVector& seed, Rng& rng,
                  const IkParams& params = {});

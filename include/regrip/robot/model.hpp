@@ -68,9 +68,9 @@ struct Arm {
   std::string name;
   int base_link = -1, tip_link = -1;
   KinematicChain chain;
-  std::vector<int> variables;  ///< joint-vector index of each chain joint, base to tip
-  std::vector<int> moved_links;  ///< links whose pose depends on the chain's joints
-  int gripper_variable = -1;     ///< joint-vector index of the gripper joint, or -1
+  std::vector<int> variables;      ///< joint-vector index of each chain joint, base to tip
+  std::vector<int> moved_links;    ///< links whose pose depends on the chain's joints
+  int gripper_variable = -1;       ///< joint-vector index of the gripper joint, or -1
   double joint_per_opening = 0.5;  ///< gripper joint value per metre of finger opening
   double max_opening = 0;          ///< [m]
   std::vector<int> touch_links;    ///< links allowed to touch the object this arm holds
@@ -79,7 +79,7 @@ struct Arm {
 
 /// Where a link pair is never checked, and why (docs/robot.md).
 struct AllowedCollision {
-  int a, b;  ///< link indices, a < b
+  int a, b;            ///< link indices, a < b
   std::string reason;  ///< "rigid", "adjacent", "always", or the groups file's reason
 };
 
@@ -105,6 +105,11 @@ class RobotModel {
 
   const std::string& name() const { return name_; }
   const std::filesystem::path& urdfFile() const { return urdf_file_; }
+  /// The groups file it was loaded with (empty when none).
+  const std::filesystem::path& groupsFile() const { return groups_file_; }
+  /// Every mesh file the URDF's collision elements name, resolved, in URDF order
+  /// (each once): with the URDF and the groups file, all the robot's input files.
+  const std::vector<std::filesystem::path>& meshFiles() const { return mesh_files_; }
   const std::vector<Link>& links() const { return links_; }
   const std::vector<Joint>& joints() const { return joints_; }
   /// Joints in an order where every parent link comes before its children.
@@ -135,7 +140,8 @@ class RobotModel {
   friend class ModelBuilder;
 
   std::string name_;
-  std::filesystem::path urdf_file_;
+  std::filesystem::path urdf_file_, groups_file_;
+  std::vector<std::filesystem::path> mesh_files_;
   std::vector<Link> links_;
   std::vector<Joint> joints_;
   std::vector<int> joint_order_;
@@ -146,5 +152,10 @@ class RobotModel {
   std::vector<AllowedCollision> allowed_;
   std::set<std::pair<int, int>> allowed_set_;
 };
+
+/// The links rigidly attached to arm `arm`'s tool frame when its joints move (the
+/// child link of the chain's last joint and every link below it: palm, fingers),
+/// those with collision geometry, in index order. Empty for an arm without joints.
+std::vector<int> gripperLinks(const RobotModel& model, int arm);
 
 }  // namespace regrip::robot

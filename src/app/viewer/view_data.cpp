@@ -206,24 +206,6 @@ const char* kindName(robot::CollisionPrimitive::Kind k) {
   return "mesh";
 }
 
-/// Links rigidly attached to an arm's tool frame when the arm's joints move: the
-/// child link of the chain's last joint and everything below it (palm, fingers).
-std::vector<int> gripperLinks(const robot::RobotModel& model, const robot::Arm& arm) {
-  std::vector<char> in(model.links().size(), 0);
-  if (arm.chain.dof() == 0) return {};
-  const int last = model.jointIndex(arm.chain.joint(arm.chain.dof() - 1).name);
-  if (last < 0) return {};
-  in[std::size_t(model.joints()[last].child)] = 1;
-  for (int j : model.jointOrder()) {
-    const auto& J = model.joints()[j];
-    if (in[std::size_t(J.parent)]) in[std::size_t(J.child)] = 1;
-  }
-  std::vector<int> out;
-  for (int l = 0; l < int(model.links().size()); ++l)
-    if (in[std::size_t(l)] && model.links()[l].hasCollision()) out.push_back(l);
-  return out;
-}
-
 /// The robot's collision bodies (the collision checker's primitives, drawn from
 /// their picture meshes) and one state: every body-carrying link's world pose at
 /// joint vector q, the root at robot.yaml's base pose.
@@ -277,7 +259,7 @@ json robotJson(const grasps::PuzzleRobot& pr, const Eigen::VectorXd& q, MeshTabl
     for (std::size_t i = 0; i < arm.variables.size(); ++i) home.push_back(arm.home[int(i)]);
     const Configuration X_WT = ws.X_WL[std::size_t(arm.tip_link)].configuration();
     json gripper = json::array();
-    for (int l : gripperLinks(model, arm))
+    for (int l : robot::gripperLinks(model, model.armIndex(arm.name)))
       gripper.push_back(
           {{"link", entry.at(l)}, {"pose", poseJson(X_WT.inverse() * ws.X_WL[std::size_t(l)].configuration())}});
     arms.push_back({{"name", arm.name},

@@ -1,0 +1,105 @@
+#include "regrip/grasps/zone_store.hpp"
+
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "regrip/core/hash.hpp"
+
+namespace regrip::grasps {
+
+namespace {
+
+// Each input as its name, its length and its bytes, so that moving text from one
+// file to the next changes the hash.
+void addFile(Fnv1a& h, const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  h.add(f.filename().string());
+  if (!in) {
+    h.add(std::string_view("<missing>"));
+    return;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  h.add(std::uint64_t(text.size()));
+  h.add(text);
+}
+
+}  // namespace
+
+std::string zoneInputsHash(const PuzzleRobot& robot, const FeasibilityParams& f, const ZoneParams& z) {
+  Fnv1a h;
+  h.add(robot.grasps.hash());
+  addFile(h, robot.file);  // robot.yaml: the robot's name, files and base pose
+  const robot::RobotModel& model = *robot.model;
+  addFile(h, model.urdfFile());
+  for (const auto& m : model.meshFiles()) addFile(h, m);
+  addFile(h, model.groupsFile());
+  // The pose as loaded (robot.yaml's text covers it too; a pose given otherwise is covered here).
+  for (double v : {robot.X_WR.p.x(), robot.X_WR.p.y(), robot.X_WR.p.z(), robot.X_WR.q.w(), robot.X_WR.q.x(),
+                   robot.X_WR.q.y(), robot.X_WR.q.z()})
+    h.add(v);
+  const robot::IkParams& ik = f.ik;
+  for (double v : {ik.position_tolerance, ik.orientation_tolerance, ik.max_joint_step, ik.initial_damping}) h.add(v);
+  for (int v : {ik.max_iterations, ik.max_attempts, f.collision_free_attempts}) h.add(std::uint64_t(v));
+  h.add(z.seed);
+  return h.hex();
+}
+
+const char* toString(ZoneBuildPlan::Reason r) {
+  switch (r) {
+    case ZoneBuildPlan::Reason::kUpToDate:
+      return "up to date";
+    case ZoneBuildPlan::Reason::kAll:
+      return "all vertices, as asked";
+    case ZoneBuildPlan::Reason::kInputsChanged:
+      return "all vertices: no zones yet, or the grasp set / robot / parameters changed";
+    case ZoneBuildPlan::Reason::kEdgesChanged:
+      return "vertices whose edges changed";
+  }
+  return "?";
+}
+
+ZoneBuildPlan planZoneBuild(const roadmap::RoadmapStore& store, int vertex_count, const std::string& inputs_hash,
+                            bool all) {
+  ZoneBuildPlan plan;
+  if (all || store.metadata(kZoneInputsKey) != inputs_hash) {
+    plan.reason = all ? ZoneBuildPlan::Reason::kAll : ZoneBuildPlan::Reason::kInputsChanged;
+    plan.vertices.resize(std::size_t(std::max(0, vertex_count)));
+    std::iota(plan.vertices.begin(), plan.vertices.end(), 0);
+    return plan;
+  }
+  plan.vertices = store.verticesNeedingZones();
+  plan.reason = plan.vertices.empty() ? ZoneBuildPlan::Reason::kUpToDate : ZoneBuildPlan::Reason::kEdgesChanged;
+  return plan;
+}
+
+ZoneBuildResult buildZones(roadmap::RoadmapStore& store, const GraspChecker& checker, const roadmap::Graph& graph,
+                           const std::string& inputs_hash, bool all, const ZoneParams& params,
+                           const ZoneProgress& progress, const std::atomic<bool>* cancel) {
+  ZoneBuildResult out;
+  out.plan = planZoneBuild(store, graph.vertexCount(), inputs_hash, all);
+  if (out.plan.reason == ZoneBuildPlan::Reason::kUpToDate) return out;
+  // replaceZones takes "no vertices" for "all of them".
+  const std::vector<roadmap::VertexId> replaced =
+      out.plan.everyVertex() ? std::vector<roadmap::VertexId>{} : out.plan.vertices;
+  if (out.plan.vertices.empty()) {  // every vertex of an empty graph
+    store.replaceZones({}, {}, inputs_hash);
+    out.status = ZoneBuildResult::Status::kBuilt;
+    return out;
+  }
+  const ZoneResult r = computeZones(checker, graph, replaced, params, progress, cancel);
+  out.vertices_done = r.vertices_done;
+  if (r.cancelled || (cancel && cancel->load())) {
+    out.status = ZoneBuildResult::Status::kCancelled;
+    return out;
+  }
+  store.replaceZones(r.records, replaced, inputs_hash);
+  out.status = ZoneBuildResult::Status::kBuilt;
+  out.records = r.records.size();
+  for (const auto& z : r.records) out.nonzero += z.length > 0;
+  return out;
+}
+
+}  // namespace regrip::grasps
