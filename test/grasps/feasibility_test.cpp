@@ -259,7 +259,9 @@ class TestArm : public ::testing::Test {
     world_->setMovable("block", geometry::Shape::box(Vector3d::Constant(0.01)));
     GraspSet set;
     set.object = "block";
-    set.grasps.push_back(Grasp{.id = "at_tool"});
+    Grasp at_tool;  // the tool frame at the object's origin, for every arm
+    at_tool.id = "at_tool";
+    set.grasps.push_back(at_tool);
     checker_ = std::make_unique<GraspChecker>(model_, Configuration(), *world_, set);
     ws_ = std::make_unique<GraspWorkspace>(*checker_);
   }
