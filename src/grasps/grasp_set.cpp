@@ -4,14 +4,14 @@
 #include <cstdio>
 #include <set>
 
-#include "../scene/detail/yaml_reader.hpp"
 #include "regrip/core/error.hpp"
+#include "regrip/io/yaml_reader.hpp"
 
 namespace regrip::grasps {
 
 namespace {
 
-using scene::detail::Reader;
+using io::Reader;
 constexpr const char* kGraspsFormat = "regrip-grasps/1";
 
 GripperTranslation readTranslation(const Reader& r) {

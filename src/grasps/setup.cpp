@@ -2,13 +2,13 @@
 
 #include <cstdlib>
 
-#include "../scene/detail/yaml_reader.hpp"
 #include "regrip/core/error.hpp"
+#include "regrip/io/yaml_reader.hpp"
 
 namespace regrip::grasps {
 
 namespace fs = std::filesystem;
-using scene::detail::Reader;
+using io::Reader;
 
 namespace {
 constexpr const char* kRobotFormat = "regrip-robot/1";

@@ -1,5 +1,5 @@
-// Loading a RobotModel: URDF through urdfdom, the groups file through the scene
-// layer's strict YAML reader, and the derivation of the allowed-collision list
+// Loading a RobotModel: URDF through urdfdom, the groups file through the
+// io layer's strict YAML reader, and the derivation of the allowed-collision list
 // (docs/robot.md, "Allowed collisions").
 #include "regrip/robot/model.hpp"
 
@@ -18,18 +18,18 @@
 #include <numeric>
 #include <sstream>
 
-#include "../scene/detail/yaml_reader.hpp"
 #include "detail/primitive_mesh.hpp"
 #include "regrip/core/error.hpp"
 #include "regrip/geometry/mesh_io.hpp"
 #include "regrip/geometry/shapes.hpp"
+#include "regrip/io/yaml_reader.hpp"
 #include "regrip/robot/collision.hpp"
 #include "regrip/robot/workspace.hpp"
 
 namespace regrip::robot {
 
 namespace fs = std::filesystem;
-using scene::detail::Reader;
+using io::Reader;
 
 namespace {
 

@@ -2,16 +2,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "detail/yaml_reader.hpp"
+#include "regrip/io/yaml_reader.hpp"
 #include "regrip/scene/keyframes.hpp"
 
 namespace regrip::scene {
 
 std::vector<KeyframeChain> loadQueries(const std::filesystem::path& file) {
-  const auto top = detail::Reader::loadFile(file.string());
+  const auto top = io::Reader::loadFile(file.string());
   top.onlyKeys({"format", "chains"});
   const std::string f = top["format"].string();
-  if (f != "regrip-queries/1") top["format"].fail("unsupported format '" + f + "' (this regrip reads 'regrip-queries/1')");
+  if (f != "regrip-queries/1")
+    top["format"].fail("unsupported format '" + f + "' (this regrip reads 'regrip-queries/1')");
   std::vector<KeyframeChain> out;
   const auto chains = top["chains"];
   for (std::size_t i = 0; i < chains.size(); ++i) {
@@ -39,8 +40,8 @@ void writeQueries(const std::filesystem::path& file, const std::vector<KeyframeC
     for (const auto& c : chains) {
       out << "  - name: " << c.name << "\n    frames:\n";
       for (const auto& X : c.frames) {
-        std::snprintf(buf, sizeof buf, "      - {p: [%.9f, %.9f, %.9f], q: [%.9f, %.9f, %.9f, %.9f]}\n", X.p.x(), X.p.y(),
-                      X.p.z(), X.q.w(), X.q.x(), X.q.y(), X.q.z());
+        std::snprintf(buf, sizeof buf, "      - {p: [%.9f, %.9f, %.9f], q: [%.9f, %.9f, %.9f, %.9f]}\n", X.p.x(),
+                      X.p.y(), X.p.z(), X.q.w(), X.q.x(), X.q.y(), X.q.z());
         out << buf;
       }
     }

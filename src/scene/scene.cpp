@@ -3,15 +3,15 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "detail/yaml_reader.hpp"
 #include "regrip/geometry/mesh_io.hpp"
 #include "regrip/geometry/shapes.hpp"
+#include "regrip/io/yaml_reader.hpp"
 
 namespace regrip::scene {
 
 namespace {
 
-using detail::Reader;
+using io::Reader;
 namespace fs = std::filesystem;
 
 constexpr const char* kSceneFormat = "regrip-scene/1";

@@ -1,7 +1,8 @@
 #pragma once
 // Strict YAML reading: every value read through a Reader carries the file and a
 // field path ("problems[2].start.q"), unknown keys are errors, numbers must be
-// finite. Private to the scene layer.
+// finite. The one YAML reader of every layer that reads what people write (scene,
+// robot, grasps; docs/architecture.md, docs/formats.md).
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -11,11 +12,12 @@
 #include "regrip/core/configuration.hpp"
 #include "regrip/core/error.hpp"
 
-namespace regrip::scene::detail {
+namespace regrip::io {
 
 class Reader {
  public:
-  Reader(YAML::Node node, std::string file, std::string path) : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  Reader(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
   /// Parses a whole file. @throws InputError when missing or malformed.
   static Reader loadFile(const std::string& file);
@@ -56,4 +58,4 @@ class Reader {
   std::string file_, path_;
 };
 
-}  // namespace regrip::scene::detail
+}  // namespace regrip::io

@@ -1,9 +1,9 @@
-#include "detail/yaml_reader.hpp"
+#include "regrip/io/yaml_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
 
-namespace regrip::scene::detail {
+namespace regrip::io {
 
 Reader Reader::loadFile(const std::string& file) {
   if (!std::filesystem::exists(file)) throw InputError(file, "", "file not found");
@@ -12,8 +12,9 @@ Reader Reader::loadFile(const std::string& file) {
     if (!n.IsMap()) throw InputError(file, "", "expected a YAML mapping at the top level");
     return Reader(n, file, "");
   } catch (const YAML::Exception& e) {
-    throw InputError(file, "", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
-                                   std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw InputError(file, "",
+                     "malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                         std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
 }
 
@@ -116,4 +117,4 @@ Configuration Reader::pose() const {
   return X;
 }
 
-}  // namespace regrip::scene::detail
+}  // namespace regrip::io
