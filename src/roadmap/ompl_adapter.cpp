@@ -5,21 +5,12 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
 
 #include "regrip/core/interpolation.hpp"
-#include <stdexcept>
+#include "regrip/ompl_support/termination.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -57,27 +48,7 @@ class WorldMotionValidator : public ob::MotionValidator {
   const collision::CollisionWorld& world_;
 };
 
-ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
-  if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
-  if (name == "BiTRRT") return std::make_shared<og::BiTRRT>(si);
-  if (name == "BKPIECE1") return std::make_shared<og::BKPIECE1>(si);
-  if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(si);
-  if (name == "PRM") return std::make_shared<og::PRM>(si);
-  if (name == "LazyPRM") return std::make_shared<og::LazyPRM>(si);
-  if (name == "RRT") return std::make_shared<og::RRT>(si);
-  if (name == "SBL") return std::make_shared<og::SBL>(si);
-  std::string known;
-  for (const auto& n : omplPlannerNames()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
-}
-
 }  // namespace
-
-const std::vector<std::string>& omplPlannerNames() {
-  static const std::vector<std::string> names{"RRTConnect", "BiTRRT", "BKPIECE1", "KPIECE1",
-                                              "PRM",        "LazyPRM", "RRT",     "SBL"};
-  return names;
-}
 
 std::shared_ptr<ob::SpaceInformation> makeSpaceInformation(const collision::CollisionWorld& world) {
   auto space = std::make_shared<ob::SE3StateSpace>();
@@ -114,11 +85,6 @@ void toState(const Configuration& X, ob::State* state) {
   r.z = X.q.z();
 }
 
-void seedOmpl(std::uint32_t seed) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  ompl::RNG::setSeed(seed);
-}
-
 OmplRun runOmplPlanner(const collision::CollisionWorld& world, const Configuration& start, const Configuration& goal,
                        const std::string& planner, double time_budget_s, std::uint64_t check_budget,
                        const std::atomic<bool>* cancel) {
@@ -129,19 +95,17 @@ OmplRun runOmplPlanner(const collision::CollisionWorld& world, const Configurati
   toState(start, s.get());
   toState(goal, g.get());
   ss.setStartAndGoalStates(s, g);
-  ss.setPlanner(makePlanner(planner, si));
+  ss.setPlanner(ompl_support::makePlanner(si, planner));
   ss.setup();
-  const std::uint64_t before = world.stateChecks();
   const auto t0 = std::chrono::steady_clock::now();
-  const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
-      ob::timedPlannerTerminationCondition(time_budget_s), ob::PlannerTerminationCondition([&] {
-        return (check_budget > 0 && world.stateChecks() - before >= check_budget) ||
-               (cancel && cancel->load(std::memory_order_relaxed));
-      }));
-  const ob::PlannerStatus status = ss.solve(ptc);
+  const ompl_support::Termination termination({.time_s = time_budget_s,
+                                               .checks = check_budget,
+                                               .counter = [&world] { return world.stateChecks(); },
+                                               .cancel = cancel});
+  const ob::PlannerStatus status = ss.solve(termination.condition());
   OmplRun run;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.state_checks = world.stateChecks() - before;
+  run.state_checks = termination.checksUsed();
   run.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
   if (run.solved)
     for (const ob::State* st : ss.getSolutionPath().getStates()) run.path.push_back(fromState(st));

@@ -2,6 +2,8 @@
 // A thin adapter between regrip's object level and OMPL 1.5: the SE(3) state
 // space of the movable object, weighted so OMPL's distance is our Metric, with
 // our state and motion validity. OMPL's shared pointers stay in here (STYLE.md).
+// Planner names, budgets and seeding are the ompl_support layer's, for every
+// state space (docs/architecture.md).
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -9,6 +11,8 @@
 #include <vector>
 
 #include "regrip/collision/world.hpp"
+#include "regrip/ompl_support/planners.hpp"
+#include "regrip/ompl_support/seed.hpp"
 
 namespace ompl::base {
 class SpaceInformation;
@@ -17,8 +21,10 @@ class State;
 
 namespace regrip::roadmap {
 
-/// The planners `regrip bench ompl` and RunPlanner (Algorithm 1) can use.
-const std::vector<std::string>& omplPlannerNames();
+/// The planners `regrip bench ompl` and RunPlanner (Algorithm 1) can use: the
+/// names of ompl_support::plannerNames(), under the roadmap's older name.
+inline const std::vector<std::string>& omplPlannerNames() { return ompl_support::plannerNames(); }
+using ompl_support::seedOmpl;
 
 /// The space information for the movable object of `world`. OMPL's SO(3) distance
 /// is acos|<q_a, q_b>| = angle/2, so the SO(3) subspace gets weight 2L: OMPL's
@@ -29,15 +35,11 @@ Configuration fromState(const ompl::base::State* state);
 void toState(const Configuration& X, ompl::base::State* state);
 
 struct OmplRun {
-  bool solved = false;          ///< an exact solution was found within the budget
-  double seconds = 0;           ///< wall time of solve()
-  std::uint64_t state_checks = 0;  ///< collision checks (states) made by this run
+  bool solved = false;              ///< an exact solution was found within the budget
+  double seconds = 0;               ///< wall time of solve()
+  std::uint64_t state_checks = 0;   ///< collision checks (states) made by this run
   std::vector<Configuration> path;  ///< empty unless solved
 };
-
-/// Seeds OMPL's global generator. Call once, before any other OMPL use in the
-/// process: OMPL derives every later generator's seed from it.
-void seedOmpl(std::uint32_t seed);
 
 /// One run of an OMPL planner on the object-only problem start -> goal in
 /// `world`, within a wall-time budget and, when `check_budget` > 0, a budget of

@@ -1,0 +1,12 @@
+#pragma once
+// OMPL's one process-wide seed (docs/architecture.md, "Determinism and budgets").
+#include <cstdint>
+
+namespace regrip::ompl_support {
+
+/// Seeds OMPL's global generator and quiets its console to warnings. Call once,
+/// before any other OMPL use in the process: OMPL derives every later
+/// generator's seed from it.
+void seedOmpl(std::uint32_t seed);
+
+}  // namespace regrip::ompl_support
