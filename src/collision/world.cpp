@@ -1,9 +1,10 @@
 #include "regrip/collision/world.hpp"
 
-#include <deque>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
+
+#include <deque>
 
 #include "regrip/core/error.hpp"
 #include "regrip/core/interpolation.hpp"
@@ -83,17 +84,33 @@ void CollisionWorld::setWorkspace(const Eigen::Vector3d& lo, const Eigen::Vector
   ws_hi_ = hi;
 }
 
+const char* toString(StateReport::Reason reason) {
+  switch (reason) {
+    case StateReport::Reason::kFree:
+      return "";
+    case StateReport::Reason::kCollision:
+      return "collision";
+    case StateReport::Reason::kWorkspaceBounds:
+      return "workspace bounds";
+    case StateReport::Reason::kNotFinite:
+      return "not finite";
+  }
+  return "?";
+}
+
 StateReport CollisionWorld::check(const Configuration& X_WM) const {
+  using Reason = StateReport::Reason;
   state_checks_.fetch_add(1, std::memory_order_relaxed);
   REGRIP_CHECK(movable_.shape != nullptr, "no movable body");
-  if (!X_WM.p.allFinite() || !X_WM.q.coeffs().allFinite()) return {false, "not finite"};
+  if (!X_WM.p.allFinite() || !X_WM.q.coeffs().allFinite())
+    return {false, Reason::kNotFinite, toString(Reason::kNotFinite)};
   if ((X_WM.p.array() < ws_lo_.array()).any() || (X_WM.p.array() > ws_hi_.array()).any())
-    return {false, "workspace bounds"};
+    return {false, Reason::kWorkspaceBounds, toString(Reason::kWorkspaceBounds)};
   for (const auto& b : fixed_) {
     if (allowed_.count(b.name)) continue;
-    if (collide(*movable_.shape, X_WM, *b.shape, b.X_WB)) return {false, b.name};
+    if (collide(*movable_.shape, X_WM, *b.shape, b.X_WB)) return {false, Reason::kCollision, b.name};
   }
-  return {true, ""};
+  return {true, Reason::kFree, ""};
 }
 
 bool CollisionWorld::isMotionValid(const Configuration& a, const Configuration& b) const {

@@ -1,6 +1,7 @@
+#include "regrip/collision/world.hpp"
+
 #include <gtest/gtest.h>
 
-#include "regrip/collision/world.hpp"
 #include "regrip/geometry/shapes.hpp"
 
 namespace regrip::collision {
@@ -27,7 +28,8 @@ TEST(CollisionWorld, StatesAgainstPrimitiveAndMesh) {
   EXPECT_FALSE(w.isValid(at(0.0855)));  // 0.5 mm into it
   // The same wall as a mesh gives the same answers.
   CollisionWorld m(Metric(0.01), 0.001);
-  m.addFixed("wall", Shape::fromMesh(geometry::boxMesh({0.02, 1.0, 1.0})), {{0.1, 0, 0}, Eigen::Quaterniond::Identity()});
+  m.addFixed("wall", Shape::fromMesh(geometry::boxMesh({0.02, 1.0, 1.0})),
+             {{0.1, 0, 0}, Eigen::Quaterniond::Identity()});
   m.setMovable("cube", Shape::box({0.01, 0.01, 0.01}));
   EXPECT_TRUE(m.isValid(at(0.0845)));
   EXPECT_FALSE(m.isValid(at(0.0855)));
@@ -60,6 +62,31 @@ TEST(CollisionWorld, AllowedCollisionsAndWorkspace) {
   Configuration nan = at(0.0);
   nan.p.y() = std::nan("");
   EXPECT_FALSE(w.isValid(nan));
+}
+
+TEST(CollisionWorld, ReportSaysWhyAStateIsInvalid) {
+  using Reason = StateReport::Reason;
+  auto w = wallWorld();
+  w.setWorkspace(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5));
+  const StateReport free = w.check(at(0.0));
+  EXPECT_TRUE(free.valid);
+  EXPECT_EQ(free.reason, Reason::kFree);
+  EXPECT_EQ(free.hit, "");
+  const StateReport hit = w.check(at(0.1));  // the cube's centre inside the wall
+  EXPECT_FALSE(hit.valid);
+  EXPECT_EQ(hit.reason, Reason::kCollision);
+  EXPECT_EQ(hit.hit, "wall");
+  // Outside the bounds and inside the wall at once: the bounds are checked first.
+  w.setWorkspace(Eigen::Vector3d::Constant(-0.05), Eigen::Vector3d::Constant(0.05));
+  const StateReport out = w.check(at(0.1));
+  EXPECT_FALSE(out.valid);
+  EXPECT_EQ(out.reason, Reason::kWorkspaceBounds);
+  Configuration nan = at(0.0);
+  nan.q.w() = std::nan("");
+  const StateReport bad = w.check(nan);
+  EXPECT_FALSE(bad.valid);
+  EXPECT_EQ(bad.reason, Reason::kNotFinite);
+  EXPECT_EQ(bad.hit, "not finite");
 }
 
 TEST(CollisionWorld, CountsChecks) {

@@ -41,15 +41,24 @@ bool collide(const CollisionShape& a, const Configuration& X_WA, const Collision
 struct Body {
   std::string name;
   std::shared_ptr<const CollisionShape> shape;
-  Configuration X_WB;   ///< pose of the body in the world (fixed bodies)
+  Configuration X_WB;        ///< pose of the body in the world (fixed bodies)
   bool is_obstacle = false;  ///< an environment obstacle rather than part of the fixed object
 };
 
 /// Why a state is invalid.
+/// Why a state of the movable object is valid or not (CollisionWorld::check).
 struct StateReport {
-  bool valid = true;
-  std::string hit;  ///< name of the body hit, or "workspace bounds", or "not finite"
+  enum class Reason { kFree, kCollision, kWorkspaceBounds, kNotFinite };
+  bool valid = true;  ///< reason == kFree
+  Reason reason = Reason::kFree;
+  /// kCollision: the name of the first fixed body hit. Otherwise toString(reason)
+  /// ("workspace bounds", "not finite"; empty when free), so a message can print
+  /// it; branch on `reason`, never on this text.
+  std::string hit;
 };
+
+/// "", "collision", "workspace bounds", "not finite".
+const char* toString(StateReport::Reason reason);
 
 class CollisionWorld {
  public:
