@@ -24,7 +24,8 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no volume
-      out.triangles.push_back({base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
+      out.triangles.push_back(
+          {base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], X, scale, out);
@@ -36,8 +37,8 @@ Mesh loadMesh(const std::filesystem::path& file, double scale) {
   if (!std::filesystem::exists(file)) throw InputError(file.string(), "", "mesh file not found");
   if (!(scale > 0) || !std::isfinite(scale)) throw InputError(file.string(), "scale", "must be a positive number");
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode)
     throw InputError(file.string(), "", std::string("cannot read mesh: ") + importer.GetErrorString());
   Mesh m;

@@ -82,22 +82,25 @@ Mesh torusArc(const TorusArcParams& P) {
   return m;
 }
 
-Mesh plateWithHoles(const PlateParams& P) {
-  const int n = P.hole_segments_per_side;
-  REGRIP_CHECK(n >= 2, "hole_segments_per_side >= 2");
-  if (!(P.width > 0 && P.height > 0 && P.thickness > 0))
-    throw InputError("", "size", "plate sizes must be positive");
-  const double hw = P.width / 2, hh = P.height / 2, ht = P.thickness / 2;
+namespace {
 
-  // Each hole sits in a square grid cell of half-side s; the cells' edges become
-  // grid lines. One s for all holes (from the largest), so holes in a row share
-  // their grid rows whatever their radii.
-  struct Cell {
-    double x0, x1, z0, z1;
-    Eigen::Vector2d c;
-    double r;
-  };
-  std::vector<Cell> cells;
+// plateWithHoles, in steps: the holes' square cells (checked), the tensor grid
+// their edges span, then the faces and outer walls, then each hole's rim.
+
+/// A hole's square grid cell [x0, x1] x [z0, z1], its centre c and radius r.
+struct HoleCell {
+  double x0, x1, z0, z1;
+  Eigen::Vector2d c;
+  double r;
+};
+
+/// Each hole sits in a square grid cell of half-side s; the cells' edges become
+/// grid lines. One s for all holes (from the largest), so holes in a row share
+/// their grid rows whatever their radii.
+/// @throws InputError when a hole is not positive, leaves the plate or overlaps another.
+std::vector<HoleCell> holeCells(const PlateParams& P) {
+  const double hw = P.width / 2, hh = P.height / 2;
+  std::vector<HoleCell> cells;
   double rmax = 0;
   for (const auto& h : P.holes) rmax = std::max(rmax, h.radius);
   const double s = 1.35 * rmax;
@@ -120,63 +123,66 @@ Mesh plateWithHoles(const PlateParams& P) {
         throw InputError("", "holes[" + std::to_string(b) + "]",
                          "holes must be apart, and aligned (same x or same z) where their cells overlap in one axis");
     }
+  return cells;
+}
 
-  // Grid lines: plate edges and cell edges; a cell's span is split into n parts.
-  auto axis = [&](double lo, double hi, bool isX) {
-    std::vector<double> br{lo, hi};
-    for (const auto& c : cells) {
-      br.push_back(isX ? c.x0 : c.z0);
-      br.push_back(isX ? c.x1 : c.z1);
-    }
-    std::sort(br.begin(), br.end());
-    br.erase(std::unique(br.begin(), br.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }), br.end());
-    std::vector<double> pts;
-    for (std::size_t i = 0; i + 1 < br.size(); ++i) {
-      bool isCell = false;
-      for (const auto& c : cells)
-        if (std::abs((isX ? c.x0 : c.z0) - br[i]) < 1e-12 && std::abs((isX ? c.x1 : c.z1) - br[i + 1]) < 1e-12)
-          isCell = true;
-      const int parts = isCell ? n : 1;
-      for (int k = 0; k < parts; ++k) pts.push_back(br[i] + (br[i + 1] - br[i]) * k / parts);
-    }
-    pts.push_back(br.back());
-    return pts;
-  };
-  const std::vector<double> xs = axis(-hw, hw, true), zs = axis(-hh, hh, false);
-  const int NX = int(xs.size()), NZ = int(zs.size());
-  auto findIndex = [](const std::vector<double>& v, double x) {
-    return int(std::min_element(v.begin(), v.end(), [x](double a, double b) { return std::abs(a - x) < std::abs(b - x); }) -
-               v.begin());
-  };
-
-  Mesh m;
-  const int N = NX * NZ;
-  for (int side = 0; side < 2; ++side)
-    for (int iz = 0; iz < NZ; ++iz)
-      for (int ix = 0; ix < NX; ++ix) m.vertices.emplace_back(xs[ix], side == 0 ? ht : -ht, zs[iz]);
-  auto F = [&](int ix, int iz) { return iz * NX + ix; };   // front (+y) grid vertex
-  auto B = [&](int ix, int iz) { return N + F(ix, iz); };  // back (-y) grid vertex
-
-  // Which grid cells are covered by a hole's square.
-  std::vector<char> inHole((NX - 1) * (NZ - 1), 0);
-  struct CellIdx {
-    int ix0, ix1, iz0, iz1;
-  };
-  std::vector<CellIdx> cellIdx;
+/// Grid lines along one axis (x when isX, else z) over [lo, hi]: the plate's edges
+/// and the cells' edges; a cell's span is split into n parts.
+std::vector<double> gridLines(double lo, double hi, bool isX, const std::vector<HoleCell>& cells, int n) {
+  std::vector<double> br{lo, hi};
   for (const auto& c : cells) {
-    CellIdx ci{findIndex(xs, c.x0), findIndex(xs, c.x1), findIndex(zs, c.z0), findIndex(zs, c.z1)};
+    br.push_back(isX ? c.x0 : c.z0);
+    br.push_back(isX ? c.x1 : c.z1);
+  }
+  std::sort(br.begin(), br.end());
+  br.erase(std::unique(br.begin(), br.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }), br.end());
+  std::vector<double> pts;
+  for (std::size_t i = 0; i + 1 < br.size(); ++i) {
+    bool isCell = false;
+    for (const auto& c : cells)
+      if (std::abs((isX ? c.x0 : c.z0) - br[i]) < 1e-12 && std::abs((isX ? c.x1 : c.z1) - br[i + 1]) < 1e-12)
+        isCell = true;
+    const int parts = isCell ? n : 1;
+    for (int k = 0; k < parts; ++k) pts.push_back(br[i] + (br[i + 1] - br[i]) * k / parts);
+  }
+  pts.push_back(br.back());
+  return pts;
+}
+
+int nearestIndex(const std::vector<double>& v, double x) {
+  return int(
+      std::min_element(v.begin(), v.end(), [x](double a, double b) { return std::abs(a - x) < std::abs(b - x); }) -
+      v.begin());
+}
+
+/// The plate's tensor grid: vertex (ix, iz) on the front (+y) face is F, on the back B.
+struct PlateGrid {
+  std::vector<double> xs, zs;
+  int NX() const { return int(xs.size()); }
+  int NZ() const { return int(zs.size()); }
+  int F(int ix, int iz) const { return iz * NX() + ix; }
+  int B(int ix, int iz) const { return NX() * NZ() + F(ix, iz); }
+};
+
+/// A hole cell's index range on the grid.
+struct CellRange {
+  int ix0, ix1, iz0, iz1;
+};
+
+/// The front and back faces outside the holes' cells, and the outer walls.
+void addFacesAndOuterWalls(Mesh& m, const PlateGrid& g, const std::vector<CellRange>& ranges) {
+  const int NX = g.NX(), NZ = g.NZ();
+  std::vector<char> inHole((NX - 1) * (NZ - 1), 0);
+  for (const auto& ci : ranges)
     for (int iz = ci.iz0; iz < ci.iz1; ++iz)
       for (int ix = ci.ix0; ix < ci.ix1; ++ix) inHole[iz * (NX - 1) + ix] = 1;
-    cellIdx.push_back(ci);
-  }
-
-  // Faces. With x right and z up, the front face (normal +y) needs triangles that
+  // With x right and z up, the front face (normal +y) needs triangles that
   // run clockwise in (x, z), since z x x = +y.
   for (int iz = 0; iz + 1 < NZ; ++iz)
     for (int ix = 0; ix + 1 < NX; ++ix) {
       if (inHole[iz * (NX - 1) + ix]) continue;
-      addQuad(m, F(ix, iz), F(ix, iz + 1), F(ix + 1, iz + 1), F(ix + 1, iz));
-      addQuad(m, B(ix, iz), B(ix + 1, iz), B(ix + 1, iz + 1), B(ix, iz + 1));
+      addQuad(m, g.F(ix, iz), g.F(ix, iz + 1), g.F(ix + 1, iz + 1), g.F(ix + 1, iz));
+      addQuad(m, g.B(ix, iz), g.B(ix + 1, iz), g.B(ix + 1, iz + 1), g.B(ix, iz + 1));
     }
   // Outer walls, walking the boundary counter-clockwise in (x, z).
   std::vector<std::pair<int, int>> loop;
@@ -187,35 +193,57 @@ Mesh plateWithHoles(const PlateParams& P) {
   for (std::size_t k = 0; k < loop.size(); ++k) {
     const auto [ax, az] = loop[k];
     const auto [bx, bz] = loop[(k + 1) % loop.size()];
-    addQuad(m, F(ax, az), F(bx, bz), B(bx, bz), B(ax, az));
+    addQuad(m, g.F(ax, az), g.F(bx, bz), g.B(bx, bz), g.B(ax, az));
   }
-  // Holes: the annulus between each cell's square boundary and the rim circle,
-  // front and back, and the cylindrical wall of the hole.
-  for (std::size_t h = 0; h < cells.size(); ++h) {
-    const auto& c = cells[h];
-    const auto& ci = cellIdx[h];
-    std::vector<std::pair<int, int>> sq;  // counter-clockwise in (x, z)
-    for (int ix = ci.ix0; ix < ci.ix1; ++ix) sq.push_back({ix, ci.iz0});
-    for (int iz = ci.iz0; iz < ci.iz1; ++iz) sq.push_back({ci.ix1, iz});
-    for (int ix = ci.ix1; ix > ci.ix0; --ix) sq.push_back({ix, ci.iz1});
-    for (int iz = ci.iz1; iz > ci.iz0; --iz) sq.push_back({ci.ix0, iz});
-    const int rimF = int(m.vertices.size());
-    const int K = int(sq.size());
-    for (int side = 0; side < 2; ++side)
-      for (const auto& [ix, iz] : sq) {
-        const double ang = std::atan2(zs[iz] - c.c.y(), xs[ix] - c.c.x());
-        m.vertices.emplace_back(c.c.x() + c.r * std::cos(ang), side == 0 ? ht : -ht, c.c.y() + c.r * std::sin(ang));
-      }
-    auto RF = [&](int k) { return rimF + (k % K); };
-    auto RB = [&](int k) { return rimF + K + (k % K); };
-    for (int k = 0; k < K; ++k) {
-      const auto [ax, az] = sq[k];
-      const auto [bx, bz] = sq[(k + 1) % K];
-      addQuad(m, F(ax, az), RF(k), RF(k + 1), F(bx, bz));
-      addQuad(m, B(ax, az), B(bx, bz), RB(k + 1), RB(k));
-      addQuad(m, RF(k), RB(k), RB(k + 1), RF(k + 1));
+}
+
+/// One hole: the annulus between its cell's square boundary and the rim circle,
+/// front and back, and the cylindrical wall. The rim vertices are the square's
+/// boundary vertices projected radially onto the circle, so they pair up.
+void addHole(Mesh& m, const PlateGrid& g, const HoleCell& c, const CellRange& ci, double ht) {
+  std::vector<std::pair<int, int>> sq;  // counter-clockwise in (x, z)
+  for (int ix = ci.ix0; ix < ci.ix1; ++ix) sq.push_back({ix, ci.iz0});
+  for (int iz = ci.iz0; iz < ci.iz1; ++iz) sq.push_back({ci.ix1, iz});
+  for (int ix = ci.ix1; ix > ci.ix0; --ix) sq.push_back({ix, ci.iz1});
+  for (int iz = ci.iz1; iz > ci.iz0; --iz) sq.push_back({ci.ix0, iz});
+  const int rimF = int(m.vertices.size());
+  const int K = int(sq.size());
+  for (int side = 0; side < 2; ++side)
+    for (const auto& [ix, iz] : sq) {
+      const double ang = std::atan2(g.zs[iz] - c.c.y(), g.xs[ix] - c.c.x());
+      m.vertices.emplace_back(c.c.x() + c.r * std::cos(ang), side == 0 ? ht : -ht, c.c.y() + c.r * std::sin(ang));
     }
+  auto RF = [&](int k) { return rimF + (k % K); };
+  auto RB = [&](int k) { return rimF + K + (k % K); };
+  for (int k = 0; k < K; ++k) {
+    const auto [ax, az] = sq[k];
+    const auto [bx, bz] = sq[(k + 1) % K];
+    addQuad(m, g.F(ax, az), RF(k), RF(k + 1), g.F(bx, bz));
+    addQuad(m, g.B(ax, az), g.B(bx, bz), RB(k + 1), RB(k));
+    addQuad(m, RF(k), RB(k), RB(k + 1), RF(k + 1));
   }
+}
+
+}  // namespace
+
+Mesh plateWithHoles(const PlateParams& P) {
+  const int n = P.hole_segments_per_side;
+  REGRIP_CHECK(n >= 2, "hole_segments_per_side >= 2");
+  if (!(P.width > 0 && P.height > 0 && P.thickness > 0)) throw InputError("", "size", "plate sizes must be positive");
+  const double hw = P.width / 2, hh = P.height / 2, ht = P.thickness / 2;
+  const std::vector<HoleCell> cells = holeCells(P);
+  const PlateGrid g{gridLines(-hw, hw, true, cells, n), gridLines(-hh, hh, false, cells, n)};
+
+  Mesh m;
+  for (int side = 0; side < 2; ++side)
+    for (int iz = 0; iz < g.NZ(); ++iz)
+      for (int ix = 0; ix < g.NX(); ++ix) m.vertices.emplace_back(g.xs[ix], side == 0 ? ht : -ht, g.zs[iz]);
+  std::vector<CellRange> ranges;
+  for (const auto& c : cells)
+    ranges.push_back(
+        {nearestIndex(g.xs, c.x0), nearestIndex(g.xs, c.x1), nearestIndex(g.zs, c.z0), nearestIndex(g.zs, c.z1)});
+  addFacesAndOuterWalls(m, g, ranges);
+  for (std::size_t h = 0; h < cells.size(); ++h) addHole(m, g, cells[h], ranges[h], ht);
   return m;
 }
 

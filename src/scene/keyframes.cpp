@@ -5,7 +5,8 @@
 
 namespace regrip::scene {
 
-ChainBuilder::ChainBuilder(std::string name, const Configuration& start, double max_step_rad) : max_step_(max_step_rad) {
+ChainBuilder::ChainBuilder(std::string name, const Configuration& start, double max_step_rad)
+    : max_step_(max_step_rad) {
   chain_.name = std::move(name);
   chain_.frames.push_back(start);
 }

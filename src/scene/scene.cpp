@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "regrip/core/hash.hpp"
 #include "regrip/geometry/mesh_io.hpp"
 #include "regrip/geometry/shapes.hpp"
 #include "regrip/io/yaml_reader.hpp"
@@ -102,22 +103,33 @@ SceneObject readObject(const Reader& r, const fs::path& baseDir, bool roleAllowe
   return o;
 }
 
-// FNV-1a over the bytes of the values that decide validity.
+// The bytes of the values that decide validity, through the one FNV-1a of
+// regrip/core/hash.hpp. The order and encoding (a string's bytes then its length
+// as a double) are fixed: stores record the value (docs/formats.md).
 struct Hasher {
-  std::uint64_t h = 1469598103934665603ULL;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ULL;
+  Fnv1a h;
+  void num(double v) { h.add(v); }
+  void str(const std::string& s) {
+    h.add(std::string_view(s));
+    num(double(s.size()));
   }
-  void num(double v) { bytes(&v, sizeof v); }
-  void str(const std::string& s) { bytes(s.data(), s.size()); num(double(s.size())); }
-  void vec(const Eigen::Vector3d& v) { num(v.x()); num(v.y()); num(v.z()); }
-  void pose(const Configuration& X) { vec(X.p); num(X.q.w()); num(X.q.x()); num(X.q.y()); num(X.q.z()); }
+  void vec(const Eigen::Vector3d& v) {
+    num(v.x());
+    num(v.y());
+    num(v.z());
+  }
+  void pose(const Configuration& X) {
+    vec(X.p);
+    num(X.q.w());
+    num(X.q.x());
+    num(X.q.y());
+    num(X.q.z());
+  }
   void shape(const geometry::Shape& s) {
     num(double(s.kind));
     vec(s.box_size);
     for (const auto& v : s.mesh->vertices) vec(v);
-    for (const auto& t : s.mesh->triangles) bytes(t.data(), sizeof(int) * 3);
+    for (const auto& t : s.mesh->triangles) h.add(t.data(), sizeof(int) * 3);
   }
 };
 
@@ -162,14 +174,13 @@ std::string Scene::geometryHash() const {
     h.shape(o.shape);
     h.pose(o.pose);
   }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h.h));
-  return buf;
+  return h.h.hex();
 }
 
 Scene loadScene(const fs::path& file) {
   const Reader top = Reader::loadFile(file.string());
-  top.onlyKeys({"format", "name", "description", "robot", "metric_length", "motion_resolution", "workspace", "objects"});
+  top.onlyKeys(
+      {"format", "name", "description", "robot", "metric_length", "motion_resolution", "workspace", "objects"});
   checkFormat(top, kSceneFormat);
   Scene s;
   s.file = file;
@@ -258,12 +269,31 @@ Puzzle loadPuzzle(const fs::path& dir) {
   p.problems = loadProblems(dir / "problems.yaml");
   for (const auto& pr : p.problems.problems)
     for (const auto& o : pr.obstacles)
-      if (o.name == p.scene.movable.name ||
-          std::any_of(p.scene.fixed.begin(), p.scene.fixed.end(), [&](const SceneObject& f) { return f.name == o.name; }))
+      if (o.name == p.scene.movable.name || std::any_of(p.scene.fixed.begin(), p.scene.fixed.end(),
+                                                        [&](const SceneObject& f) { return f.name == o.name; }))
         throw InputError(p.problems.file.string(), "problems." + pr.name + ".obstacles",
                          "obstacle name '" + o.name + "' is already a scene object's");
   return p;
 }
+
+namespace {
+
+std::string whyInvalid(const collision::StateReport& rep) {
+  using Reason = collision::StateReport::Reason;
+  switch (rep.reason) {
+    case Reason::kFree:
+      return "is valid";
+    case Reason::kCollision:
+      return "is in collision with '" + rep.hit + "'";
+    case Reason::kWorkspaceBounds:
+      return "is outside the workspace bounds";
+    case Reason::kNotFinite:
+      return "is not a finite pose";
+  }
+  return "is invalid";
+}
+
+}  // namespace
 
 void validateProblem(const Puzzle& puzzle, const Problem& problem) {
   const auto world = puzzle.worldFor(problem);
@@ -273,9 +303,7 @@ void validateProblem(const Puzzle& puzzle, const Problem& problem) {
     const auto rep = world.check(X);
     if (!rep.valid)
       throw InputError(puzzle.problems.file.string(), "problems[" + std::to_string(i) + "]." + which,
-                       "problem '" + problem.name + "': " + which +
-                           (rep.hit == "workspace bounds" ? std::string(" is outside the workspace bounds")
-                                                          : " is in collision with '" + rep.hit + "'"));
+                       "problem '" + problem.name + "': " + which + " " + whyInvalid(rep));
   }
 }
 

@@ -1,3 +1,5 @@
+#include "regrip/geometry/shapes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -6,7 +8,6 @@
 
 #include "regrip/core/error.hpp"
 #include "regrip/geometry/mesh_io.hpp"
-#include "regrip/geometry/shapes.hpp"
 
 namespace regrip::geometry {
 namespace {

@@ -1,12 +1,13 @@
 // The bundled ring-and-card puzzle is a real puzzle (issue: foundation, item 6):
 // hooked starts and goals, narrow gap passages, and a ridge that matters.
+#include "regrip/scene/ring_card.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
 
 #include "regrip/core/interpolation.hpp"
 #include "regrip/core/rng.hpp"
-#include "regrip/scene/ring_card.hpp"
 
 namespace regrip::scene {
 namespace {
@@ -134,7 +135,7 @@ TEST_F(RingCard, RidgeBlocksFlippingInPlace) {
       .rotate(Eigen::Vector3d::UnitZ(), kPi);
   const KeyframeChain inPlace = b.build();
   const auto withRidge = pz().scene.world();
-  EXPECT_EQ(firstInvalidStep(withRidge, inPlace), 3);  // the lift is fine, the turn is not
+  EXPECT_EQ(firstInvalidStep(withRidge, inPlace), 3);          // the lift is fine, the turn is not
   EXPECT_EQ(withRidge.check(inPlace.frames[3]).hit, "ridge");  // a quarter turn: across the ridge
 
   Scene noRidge = pz().scene;

@@ -16,8 +16,9 @@ namespace fs = std::filesystem;
 class SceneFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("regrip_scene_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                        "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("regrip_scene_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     fs::copy(bundledPuzzleDir() / "scene.yaml", dir_ / "scene.yaml");
@@ -69,6 +70,15 @@ TEST_F(SceneFiles, GeometryHashFollowsTheGeometry) {
   EXPECT_NE(h, loadPuzzle(dir_).scene.geometryHash());
 }
 
+// Stores record the geometry hash and refuse a scene whose hash differs, so the
+// value for the bundled puzzle must not move when the hashing code does: this is
+// what regrip computed with its own FNV-1a loop before it used core/hash.hpp
+// (commit 47554af, `regrip scene check`). It also pins the card's mesh
+// (plateWithHoles), vertex for vertex.
+TEST_F(SceneFiles, GeometryHashOfTheBundledPuzzleIsTheRecordedOne) {
+  EXPECT_EQ(loadPuzzle(bundledPuzzleDir()).scene.geometryHash(), "bd37b73e06750222");
+}
+
 TEST_F(SceneFiles, MalformedYaml) {
   write("scene.yaml", "format: regrip-scene/1\nname: [unclosed\n");
   const auto e = errorOf();
@@ -112,7 +122,8 @@ TEST_F(SceneFiles, MissingMeshFile) {
 
 TEST_F(SceneFiles, MeshFileIsResolvedBesideTheScene) {
   fs::copy(fs::path(REGRIP_TEST_DATA) / "meshes" / "tetra.stl", dir_ / "stand.stl");
-  replace("scene.yaml", "shape: {type: box, size: [0.06, 0.04, 0.10]}", "shape: {type: mesh, file: stand.stl, scale: 0.01}");
+  replace("scene.yaml", "shape: {type: box, size: [0.06, 0.04, 0.10]}",
+          "shape: {type: mesh, file: stand.stl, scale: 0.01}");
   const Puzzle p = loadPuzzle(dir_);
   EXPECT_EQ(p.scene.fixed[2].shape.mesh->triangleCount(), 4u);
 }

@@ -28,7 +28,7 @@ struct Scene {
   std::filesystem::path file;
   std::string name;
   std::string description;
-  std::string robot;  ///< name of the robot the puzzle is meant for (later layers)
+  std::string robot;             ///< name of the robot the puzzle is meant for (later layers)
   double metric_length = 0;      ///< L of the metric [m]
   double motion_resolution = 0;  ///< motion-check step [metric units, m]
   Eigen::Vector3d workspace_min, workspace_max;
