@@ -2,12 +2,14 @@
 #   make demo       install what is missing, build (Release), run the main job
 #   make test       install, build, run every test (CTest)
 #   make test-asan  the same tests under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make format     clang-format -i every C++ file (the repo's .clang-format)
+#   make format-check  the same as a dry run: lists what would change, fails if anything would
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 REGRIP      = $(BUILD)/regrip
 
-.PHONY: deps build demo test test-asan bench clean
+.PHONY: deps build demo test test-asan bench format format-check clean
 
 deps:
 	@bash scripts/install-deps
@@ -44,6 +46,19 @@ test-asan: deps $(ASAN_BUILD)/CMakeCache.txt
 
 bench: build
 	$(BUILD)/bench/regrip_bench_kernels
+
+# Every C++ file of the library, the CLI, the tests and the benchmarks (not the build trees).
+CLANG_FORMAT ?= clang-format
+FORMAT_DIRS  ?= src include test bench
+FORMAT_FILES  = $(shell find $(FORMAT_DIRS) -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) | sort)
+
+format:
+	@echo "clang-format -i: $(words $(FORMAT_FILES)) files in $(FORMAT_DIRS)"
+	@$(CLANG_FORMAT) -i --style=file $(FORMAT_FILES)
+
+format-check:
+	@echo "clang-format --dry-run -Werror: $(words $(FORMAT_FILES)) files in $(FORMAT_DIRS)"
+	@$(CLANG_FORMAT) --dry-run -Werror --style=file $(FORMAT_FILES)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)
