@@ -104,10 +104,10 @@ SceneObject readObject(const Reader& r, const fs::path& baseDir, bool roleAllowe
 }
 
 // The bytes of the values that decide validity, through the one FNV-1a of
-// regrip/core/hash.hpp. The order and encoding (a string's bytes then its length
-// as a double) are fixed: stores record the value (docs/formats.md).
+// regrip/core/hash.hpp. The start, order and encoding (a string's bytes then its
+// length as a double) are fixed: stores record the value (docs/formats.md).
 struct Hasher {
-  Fnv1a h;
+  Fnv1a h{Fnv1a::kSceneLegacyBasis};
   void num(double v) { h.add(v); }
   void str(const std::string& s) {
     h.add(std::string_view(s));

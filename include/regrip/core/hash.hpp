@@ -12,6 +12,16 @@ namespace regrip {
 
 class Fnv1a {
  public:
+  /// FNV-1a's 64-bit offset basis (0xcbf29ce484222325).
+  static constexpr std::uint64_t kOffsetBasis = 14695981039346656037ULL;
+  /// The basis regrip's scene geometry hash has always started from: the offset
+  /// basis with its last digit lost. Stores record that hash and refuse a scene
+  /// whose hash differs, so Scene::geometryHash keeps this start; new hashes use
+  /// kOffsetBasis.
+  static constexpr std::uint64_t kSceneLegacyBasis = 1469598103934665603ULL;
+
+  explicit Fnv1a(std::uint64_t basis = kOffsetBasis) : h_(basis) {}
+
   Fnv1a& add(const void* data, std::size_t n) {
     const auto* c = static_cast<const unsigned char*>(data);
     for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ c[i]) * 1099511628211ULL;
@@ -29,7 +39,7 @@ class Fnv1a {
   }
 
  private:
-  std::uint64_t h_ = 1469598103934665603ULL;
+  std::uint64_t h_;
 };
 
 }  // namespace regrip

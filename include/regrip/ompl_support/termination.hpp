@@ -20,7 +20,7 @@ struct Budget {
   std::uint64_t checks = 0;  ///< validity checks allowed; 0 = no check budget
   /// The running count of validity checks (e.g. CollisionWorld::stateChecks);
   /// required when `checks` > 0. Only its increase since the Termination was made counts.
-  std::function<std::uint64_t()> counter;
+  std::function<std::uint64_t()> counter = {};
   const std::atomic<bool>* cancel = nullptr;  ///< stops the run when set; may be null
 };
 
