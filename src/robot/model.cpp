@@ -168,6 +168,10 @@ class ModelBuilder {
       if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper)
         fail(field + ".limit", "lower must be <= upper, both finite");
     }
+    if (j.type != JointType::kFixed && uj.limits) {
+      j.velocity = uj.limits->velocity;
+      if (!(j.velocity > 0) || !std::isfinite(j.velocity)) fail(field + ".limit.velocity", "must be positive and finite");
+    }
     if (uj.mimic) {
       mimic_names_[m_->joints_.size()] = uj.mimic->joint_name;
       j.mimic_multiplier = uj.mimic->multiplier;

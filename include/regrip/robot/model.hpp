@@ -8,6 +8,7 @@
 // (revolute, continuous, prismatic) that is not a mimic joint, in URDF order of
 // a depth-first walk from the root.
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
@@ -36,6 +37,9 @@ struct Joint {
   Configuration X_PJ;                                ///< joint frame in the parent link's frame (URDF origin)
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit, in the joint frame
   double lower = 0, upper = 0;                       ///< [rad] or [m]; continuous: -inf, +inf
+  /// Speed limit from URDF <limit velocity=...> [rad/s] or [m/s]; +inf when the joint
+  /// has no <limit> element (a continuous joint may omit it) or is fixed.
+  double velocity = std::numeric_limits<double>::infinity();
   int variable = -1;                                 ///< index in the joint vector; -1 when fixed or mimic
   int mimic = -1;                                    ///< variable this joint mimics, or -1
   double mimic_multiplier = 1, mimic_offset = 0;     ///< value = multiplier * q[mimic] + offset
