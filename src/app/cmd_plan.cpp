@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/object_query.hpp"
 #include "regrip/core/error.hpp"
+#include "regrip/plan/object_path_file.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
 
 namespace regrip::app {
@@ -14,13 +15,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
-
-nlohmann::json pathToJson(const std::vector<Configuration>& path) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& X : path)
-    j.push_back({{"p", {X.p.x(), X.p.y(), X.p.z()}}, {"q", {X.q.w(), X.q.x(), X.q.y(), X.q.z()}}});
-  return j;
-}
 
 ObjectQueryResult runObjectQuery(const ProblemWorlds& worlds, const scene::Problem& problem, roadmap::Graph& graph,
                                  const object_planning::LazyPlannerParams& params, bool shortcut) {
@@ -69,7 +63,7 @@ int planObject(const PlanObjectOptions& o) {
   if (o.json) {
     nlohmann::json j{{"status", object_planning::toString(r.plan.status)},
                      {"problem", problem.name},
-                     {"path", pathToJson(r.path)},
+                     {"path", plan::toJson(r.path)},
                      {"length", r.length},
                      {"roadmap_vertices", r.plan.vertices},
                      {"candidates", s.candidates},
@@ -119,6 +113,7 @@ void addPlanCommands(CLI::App& app) {
   ob->add_option("--bump-height", o.params.bump_height, "q of the cost bump")->capture_default_str();
   ob->add_option("--bump-radius", o.params.bump_radius, "r of the cost bump [m, metric]")->capture_default_str();
   ob->callback([] { planObject(o); });
+  addPlanValidateCommand(*pl);
 }
 
 }  // namespace regrip::app

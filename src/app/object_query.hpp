@@ -29,6 +29,4 @@ struct ProblemWorlds {
 ObjectQueryResult runObjectQuery(const ProblemWorlds& worlds, const scene::Problem& problem, roadmap::Graph& graph,
                                  const object_planning::LazyPlannerParams& params, bool shortcut);
 
-nlohmann::json pathToJson(const std::vector<Configuration>& path);
-
 }  // namespace regrip::app

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "regrip/core/error.hpp"
+#include "regrip/plan/object_path_file.hpp"
 #include "regrip/roadmap/store.hpp"
 #include "regrip/robot/workspace.hpp"
 
@@ -317,19 +318,6 @@ json pathJson(const ObjectPath& path, const Metric& metric) {
   return j;
 }
 
-bool isFiniteNumber(const json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
-
-Eigen::VectorXd numbers(const json& v, int n, const std::string& file, const std::string& field) {
-  if (!v.is_array() || int(v.size()) != n)
-    throw InputError(file, field, "must be a list of " + std::to_string(n) + " numbers");
-  Eigen::VectorXd out(n);
-  for (int k = 0; k < n; ++k) {
-    if (!isFiniteNumber(v[k])) throw InputError(file, field, "entry " + std::to_string(k) + " is not a finite number");
-    out[k] = v[k].get<double>();
-  }
-  return out;
-}
-
 }  // namespace
 
 Eigen::VectorXd parseJoints(const robot::RobotModel& model, const std::vector<std::string>& items) {
@@ -387,45 +375,8 @@ Eigen::VectorXd parseJoints(const robot::RobotModel& model, const std::vector<st
 }
 
 ObjectPath readObjectPath(const std::filesystem::path& file) {
-  const std::string f = file.string();
-  std::ifstream in(file);
-  if (!in) throw InputError(f, "", "cannot open the path file");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(f, "", std::string("not valid JSON: ") + e.what());
-  }
-  if (!j.is_object())
-    throw InputError(f, "", "must be a JSON object with a `path` (as `regrip plan object --json` writes)");
-  ObjectPath out;
-  out.file = file;
-  if (j.contains("status")) {
-    if (!j["status"].is_string()) throw InputError(f, "status", "must be a string");
-    out.status = j["status"].get<std::string>();
-  }
-  if (j.contains("problem")) {
-    if (!j["problem"].is_string()) throw InputError(f, "problem", "must be a string");
-    out.problem = j["problem"].get<std::string>();
-  }
-  if (!j.contains("path")) throw InputError(f, "path", "missing");
-  const json& path = j["path"];
-  if (!path.is_array()) throw InputError(f, "path", "must be a list of {p, q} waypoints");
-  if (path.empty())
-    throw InputError(f, "path", "is empty" + (out.status.empty() ? std::string() : " (status: " + out.status + ")"));
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const std::string field = "path[" + std::to_string(i) + "]";
-    const json& w = path[i];
-    if (!w.is_object() || !w.contains("p") || !w.contains("q"))
-      throw InputError(f, field, "must be an object with `p` [x, y, z] and `q` [w, x, y, z]");
-    const Eigen::VectorXd p = numbers(w["p"], 3, f, field + ".p");
-    const Eigen::VectorXd q = numbers(w["q"], 4, f, field + ".q");
-    if (std::abs(q.norm() - 1.0) > 1e-3)
-      throw InputError(f, field + ".q", "is not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
-    out.waypoints.emplace_back(Eigen::Vector3d(p[0], p[1], p[2]),
-                               Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized());
-  }
-  return out;
+  plan::ObjectPathFile f = plan::readObjectPathFile(file);
+  return {file, std::move(f.status), std::move(f.problem), std::move(f.path)};
 }
 
 json buildViewData(const ViewInputs& in) {
