@@ -21,3 +21,7 @@ target_link_libraries(regrip_robot PUBLIC regrip::collision PRIVATE regrip::scen
 regrip_layer(grasps)
 target_link_libraries(regrip_grasps PUBLIC regrip::robot regrip::roadmap PRIVATE TBB::tbb yaml-cpp)
 target_compile_definitions(regrip_grasps PRIVATE REGRIP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+
+# The plan: JSON in and out, and the independent validator (FK + FCL, no feasibility code).
+regrip_layer(plan)
+target_link_libraries(regrip_plan PUBLIC regrip::robot nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
 # The robot and grasps layers' CLI commands (src/app/cmd_robot.cpp), tests and
 # benchmark kernels. Included by the top-level CMakeLists after test/ is added.
-target_link_libraries(regrip_app PUBLIC regrip::grasps)
+target_link_libraries(regrip_app PUBLIC regrip::grasps regrip::plan)
 
 if(REGRIP_BUILD_TESTS AND COMMAND regrip_test_binary)
   # GTest's imported targets are local to the directory that found them (test/),
@@ -13,10 +13,11 @@ if(REGRIP_BUILD_TESTS AND COMMAND regrip_test_binary)
     set(CMAKE_CURRENT_SOURCE_DIR ${CMAKE_SOURCE_DIR}/test)
     regrip_test_binary(robot regrip::robot)
     regrip_test_binary(grasps regrip::grasps)
+    regrip_test_binary(plan regrip::plan regrip::grasps)
   endfunction()
   regrip_robot_tests()
   # The CLI exit-status tests run the regrip executable.
-  foreach(t test_robot test_grasps)
+  foreach(t test_robot test_grasps test_plan)
     if(TARGET ${t})
       add_dependencies(${t} regrip)
     endif()

@@ -1,0 +1,97 @@
+#pragma once
+// The independent plan validator (issue 9 item 5; shared/DESIGN.md, "Validator
+// independence"). It re-derives everything from the plan, the robot model's forward
+// kinematics and the collision world's bodies, calling FCL directly: it never uses
+// the search's feasibility code or RobotCollisionChecker, so a bug there cannot hide
+// itself here. What it checks, and at which resolution, is in docs/formats.md
+// ("Plan validation").
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "regrip/collision/world.hpp"
+#include "regrip/core/configuration.hpp"
+#include "regrip/plan/plan.hpp"
+#include "regrip/robot/model.hpp"
+
+namespace regrip::plan {
+
+/// What the validator needs besides the plan: all of it read from the puzzle by
+/// the caller (the CLI), none of it computed by a planner.
+struct ValidationInputs {
+  std::shared_ptr<const robot::RobotModel> model;
+  Configuration X_WR;                                ///< the robot's root link in the world
+  const collision::CollisionWorld* world = nullptr;  ///< scene + the problem's obstacles; movable body = the object
+  Configuration start, goal;                         ///< the problem's object poses
+  /// Grasp id -> X_OT, the tool frame in the object's frame (grasp set's grasp_pose).
+  std::map<std::string, Configuration> grasps;
+  PuzzleIdentity puzzle;  ///< of the loaded scene: a plan for another one is refused
+  std::string problem;    ///< the loaded problem's name
+};
+
+struct ValidationParams {
+  /// Subdivision: between consecutive points no joint moves more than this between
+  /// two checked states [rad or m] ...
+  double max_joint_step = 0.01;
+  /// ... and the object moves at most the world's motion resolution (its metric).
+  /// No joint may move more than this between two consecutive points [rad or m]: a
+  /// larger step is a jump (an IK branch flip, a missing stretch of the trajectory).
+  double max_joint_jump = 0.5;
+  /// Held object: |p_WO - p(X_WT * X_OT^-1)| and the rotation angle between them.
+  double hold_position_tolerance = 1e-4;        ///< [m] (0.1 mm)
+  double hold_angle_tolerance = M_PI / 1800.0;  ///< [rad] (0.1 degree)
+  /// The object at the problem's start / goal: the same tolerances. While nobody
+  /// holds it, consecutive poses differ by at most this [m] and [rad]: a resting
+  /// object's pose is copied, not recomputed.
+  double rest_tolerance = 1e-6;
+  double limit_tolerance = 1e-9;     ///< on joint limits [rad or m]
+  double velocity_tolerance = 1e-6;  ///< relative: |dq| / dt <= (1 + tol) * v_max
+  /// @throws std::logic_error on a non-positive value.
+  void validate() const;
+};
+
+enum class ViolationKind {
+  kNone,
+  kObjectCollision,     ///< the object hits the scene or an obstacle (or leaves the workspace)
+  kRobotCollision,      ///< a robot link hits the scene or an obstacle
+  kSelfCollision,       ///< two robot links (arm against arm, or an arm against the torso)
+  kRobotObject,         ///< a robot link hits the object (other than a holding arm's touch links)
+  kJointLimit,          ///< a joint outside its limits
+  kVelocity,            ///< the time stamps make a joint faster than its URDF velocity limit
+  kJointJump,           ///< a joint moves more than max_joint_jump between two points
+  kNotAtStart,          ///< before the first grasp, the object is not at the problem's start
+  kNotAtGoal,           ///< after the last release, the object is not at the problem's goal
+  kNotHeld,             ///< between the first grasp and the last release nobody holds the object
+  kHandoffWithoutBoth,  ///< the holder changes between two points without a point where both hold
+  kRegrasp,             ///< an arm's grasp changes while it keeps holding
+  kHoldMismatch,        ///< held, but the object is not at tool pose * grasp^-1
+  kObjectMovedUnheld,   ///< the object moves while nobody holds it
+};
+const char* toString(ViolationKind kind);
+
+struct [[nodiscard]] ValidationReport {
+  bool valid = true;
+  /// The first violation (valid == false): where, what, which bodies.
+  ViolationKind kind = ViolationKind::kNone;
+  int point = -1;                   ///< the point it is at, or the end point of the stretch it is on
+  double time_from_start = 0;       ///< [s]: the checked state's time (interpolated between points)
+  std::string what;                 ///< one line for people
+  std::vector<std::string> bodies;  ///< link, body or joint names involved
+  std::size_t states_checked = 0;
+  std::string str() const;
+};
+
+/// @throws InputError (field "puzzle") when the plan is for another scene than `puzzle`.
+void checkPuzzle(const Plan& plan, const PuzzleIdentity& puzzle);
+
+/// Checks the whole plan; stops at the first violation. Points are visited in order;
+/// for each stretch (i-1, i] the checks run in the order: point rules at i (joint
+/// limits, who holds, start / goal, held pose), stretch rules (hand-off, regrasp,
+/// object at rest, jump, velocity), then collisions at every subdivided state.
+/// @throws InputError (file "" and the plan's field) when the plan does not fit the
+/// inputs: another scene or problem, another robot or joint names, an unknown arm or
+/// grasp id.
+ValidationReport validatePlan(const Plan& plan, const ValidationInputs& inputs, const ValidationParams& params = {});
+
+}  // namespace regrip::plan
