@@ -1,0 +1,262 @@
+// The validator against a hand-built valid plan and corrupted copies of it, each
+// caught with its reason (issue 9 item 5).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "plan/plan_fixture.hpp"
+#include "regrip/core/error.hpp"
+
+namespace regrip::plan::test {
+namespace {
+
+const Plan& validPlan() {
+  static const Plan p = buildHandoffPlan();
+  return p;
+}
+
+ValidationReport check(const Plan& p) { return validatePlan(p, Setup::get().in); }
+
+// First point of the stretch where `arm` holds alone after someone else held (the
+// middle of the left arm's carry, for instance): helpers to find the phases.
+int firstBothHold(const Plan& p) {
+  return firstPoint(p, [](const PlanPoint& x) { return x.holding.size() == 2; });
+}
+int firstHold(const Plan& p) {
+  return firstPoint(p, [](const PlanPoint& x) { return !x.holding.empty(); });
+}
+
+TEST(ValidatePlan, TheHandBuiltHandoffPlanIsValid) {
+  const Plan& p = validPlan();
+  const ValidationReport r = check(p);
+  EXPECT_TRUE(r.valid) << r.str();
+  // Sanity of the fixture itself: someone holds, both hold at the hand-off, and the
+  // validator subdivided (more states than points).
+  EXPECT_GT(firstHold(p), 0);
+  EXPECT_GT(firstBothHold(p), firstHold(p));
+  EXPECT_GT(r.states_checked, p.points.size());
+}
+
+TEST(ValidatePlan, AnApproachLoweredIntoTheStandIsARobotCollision) {
+  // Lowered by 2 cm, the open fingers (z from -1 to +1 cm about the tool) pass
+  // 1.6 cm below the stand's top (z = 0.784, the box's bottom is at 0.785), inside
+  // its 8 cm footprint (fingers at y = 0.15 +- 3..4 cm).
+  const Plan p = buildHandoffPlan({.approach_drop = 0.02, .strict = false});
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kRobotCollision) << r.str();
+  ASSERT_EQ(r.bodies.size(), 2u);
+  EXPECT_NE(r.bodies[0].find("l_gripper_"), std::string::npos) << r.str();
+  EXPECT_EQ(r.bodies[1], "start_stand");
+  // During the approach, before the grasp.
+  EXPECT_LT(r.point, firstHold(p));
+}
+
+TEST(ValidatePlan, APalmLoweredOntoTheHeldBoxIsARobotObjectCollision) {
+  // Lowered by 4 cm, the right palm's front face (45 mm behind the tool, which is
+  // meant to be at the box's centre) reaches 5 mm below the box's top face; the open
+  // fingers (+-3..4 cm along x) pass beside the 3 cm box.
+  const Plan p = buildHandoffPlan({.right_drop = 0.04, .strict = false});
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kRobotObject) << r.str();
+  EXPECT_EQ(r.bodies, (std::vector<std::string>{"r_gripper_palm_link", "box"}));
+  EXPECT_LT(r.point, firstBothHold(p));
+}
+
+TEST(ValidatePlan, OnlyTheHoldingArmsFingersMayTouchTheObject) {
+  // One point: the left arm at its grasp from the valid plan, holding with a grasp
+  // 4 cm deeper than `side`: the tool 4 cm beyond the box's centre puts the palm's
+  // front face (45 mm behind the tool) 1 cm into the box. The fingers overlap the box
+  // too, and are allowed to.
+  const Plan& valid = validPlan();
+  const int k = firstHold(valid);
+  ValidationInputs in = Setup::get().in;
+  const Configuration deep(Eigen::Vector3d(0.04, 0, 0), Eigen::Quaterniond::Identity());
+  in.grasps["side_deep"] = deep;
+  Plan p = valid;
+  p.points = {valid.points[k]};
+  p.segments.clear();
+  const auto& model = *Setup::get().pr.model;
+  robot::Workspace ws(model);
+  ws.q = p.points[0].positions;
+  robot::updateKinematics(model, in.X_WR, ws);
+  p.points[0].object = ws.X_WL[model.arm(model.armIndex("left")).tip_link].configuration() * deep.inverse();
+  p.points[0].holding = {{"left", "side_deep"}};
+  ValidationReport r = validatePlan(p, in);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kRobotObject) << r.str();
+  EXPECT_EQ(r.bodies, (std::vector<std::string>{"l_gripper_palm_link", "box"}));
+  // With the `side` grasp (tool at the centre) the same arm holds the box validly.
+  p.points[0] = valid.points[k];
+  r = validatePlan(p, in);
+  EXPECT_TRUE(r.valid) << r.str();
+}
+
+TEST(ValidatePlan, SubdividesSoNoJointMovesMoreThanTheStep) {
+  // Two points, the left shoulder pan turning 0.255 rad at home: ceil(0.255 / 0.01) =
+  // 26 states between them, plus point 0 itself.
+  const auto& model = *Setup::get().pr.model;
+  Plan p = validPlan();
+  PlanPoint a = p.points[0], b = a;
+  b.positions[model.joints()[model.jointIndex("l_shoulder_pan_joint")].variable] -= 0.255;
+  b.time_from_start = 1.0;
+  p.points = {a, b};
+  p.segments.clear();
+  ValidationInputs in = Setup::get().in;
+  in.goal = in.start;  // nobody holds: the box stays at its start
+  const ValidationReport r = validatePlan(p, in);
+  EXPECT_TRUE(r.valid) << r.str();
+  EXPECT_EQ(r.states_checked, 27u);
+}
+
+TEST(ValidatePlan, AJointBeyondItsLimitIsCaught) {
+  Plan p = validPlan();
+  const auto& model = *Setup::get().pr.model;
+  const int v = model.joints()[model.jointIndex("l_elbow_flex_joint")].variable;
+  p.points[0].positions[v] = 0.1;  // the URDF's upper limit is 0 (straight arm)
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kJointLimit) << r.str();
+  EXPECT_EQ(r.point, 0);
+  EXPECT_EQ(r.bodies, std::vector<std::string>{"l_elbow_flex_joint"});
+}
+
+TEST(ValidatePlan, AnObjectTeleportWhileHeldIsCaught) {
+  Plan p = validPlan();
+  const int k = firstHold(p) + 10;  // mid-carry
+  ASSERT_FALSE(p.points[k].holding.empty());
+  p.points[k].object.p.z() += 0.05;
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kHoldMismatch) << r.str();
+  EXPECT_EQ(r.point, k);
+  EXPECT_DOUBLE_EQ(r.time_from_start, p.points[k].time_from_start);
+}
+
+TEST(ValidatePlan, AnObjectTeleportAtRestIsCaught) {
+  Plan p = validPlan();
+  p.points[1].object.p.x() += 0.01;  // before the first grasp
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kNotAtStart) << r.str();
+  EXPECT_EQ(r.point, 1);
+}
+
+TEST(ValidatePlan, AHeldObjectDriftingByLessThanTheToleranceIsAccepted) {
+  Plan p = validPlan();
+  const int k = firstHold(p) + 10;
+  p.points[k].object.p.z() += 5e-5;  // 0.05 mm < 0.1 mm
+  const ValidationReport r = check(p);
+  EXPECT_TRUE(r.valid) << r.str();
+  p.points[k].object.p.z() += 1e-4;  // 0.15 mm
+  EXPECT_EQ(check(p).kind, ViolationKind::kHoldMismatch);
+}
+
+TEST(ValidatePlan, TheObjectLetGoInMidAirIsCaught) {
+  Plan p = validPlan();
+  const int k = firstHold(p) + 10;
+  p.points[k].holding.clear();
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kNotHeld) << r.str();
+  EXPECT_EQ(r.point, k);
+}
+
+TEST(ValidatePlan, ASwitchWithoutBothArmsHoldingIsCaught) {
+  Plan p = validPlan();
+  const int k = firstBothHold(p);
+  ASSERT_GT(k, 0);
+  for (auto& pt : p.points)
+    if (pt.holding.size() == 2) pt.holding.erase(pt.holding.begin());  // only the right arm
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kHandoffWithoutBoth) << r.str();
+  EXPECT_EQ(r.point, k);
+  EXPECT_EQ(r.bodies[0], "left");
+  EXPECT_EQ(r.bodies[1], "right");
+}
+
+TEST(ValidatePlan, TimeStampsTooTightForTheVelocityLimitsAreCaught) {
+  Plan p = validPlan();
+  // The first stretch opens the left gripper at the minimum segment time or at its
+  // finger's 0.2 m/s; transits run their slowest joint at its URDF limit: halving
+  // every time stamp doubles every speed.
+  for (auto& pt : p.points) pt.time_from_start *= 0.5;
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kVelocity) << r.str();
+}
+
+TEST(ValidatePlan, AJointJumpIsCaught) {
+  Plan p = validPlan();
+  const auto& model = *Setup::get().pr.model;
+  const int v = model.joints()[model.jointIndex("r_wrist_roll_joint")].variable;  // continuous: no limit, no speed
+  p.points[3].positions[v] += 1.0;
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kJointJump) << r.str();
+  EXPECT_EQ(r.point, 3);
+}
+
+TEST(ValidatePlan, TheObjectNotAtTheGoalAfterTheLastReleaseIsCaught) {
+  const Plan& p = validPlan();
+  ValidationInputs in = Setup::get().in;
+  in.goal.p.y() += 0.01;  // the plan lets go of the box 1 cm from this goal
+  const ValidationReport r = validatePlan(p, in);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kNotAtGoal) << r.str();
+  const int last_hold =
+      int(p.points.size()) - 1 -
+      int(std::find_if(p.points.rbegin(), p.points.rend(), [](const PlanPoint& x) { return !x.holding.empty(); }) -
+          p.points.rbegin());
+  EXPECT_EQ(r.point, last_hold + 1);
+}
+
+TEST(ValidatePlan, APlanForAnotherSceneIsBadInput) {
+  Plan p = validPlan();
+  p.puzzle.geometry_hash = "0123456789abcdef";
+  EXPECT_THROW((void)check(p), InputError);
+  Plan q = validPlan();
+  q.points[5].holding.push_back({"left", "no_such_grasp"});
+  try {
+    (void)check(q);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "points[5].holding[0].grasp");
+  }
+}
+
+int run(const std::string& args) {
+  const int rc = std::system((std::string(REGRIP_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(ValidatePlanCli, ExitStatusIsZeroForValidOneForInvalidTwoForBadInput) {
+  const auto dir = std::filesystem::temp_directory_path() / "regrip_plan_cli_test";
+  std::filesystem::create_directories(dir);
+  const std::string puzzle = "--puzzle " + puzzleDir().string() + " ";
+  writePlan(validPlan(), dir / "valid.json");
+  EXPECT_EQ(run("plan validate " + puzzle + (dir / "valid.json").string()), 0);
+  Plan bad = validPlan();
+  bad.points[firstHold(bad) + 10].holding.clear();
+  writePlan(bad, dir / "let_go.json");
+  EXPECT_EQ(run("plan validate " + puzzle + (dir / "let_go.json").string() + " --json"), 1);
+  // Truncated: the first half of the valid file.
+  std::string text;
+  {
+    std::ifstream in(dir / "valid.json");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(dir / "truncated.json") << text.substr(0, text.size() / 2);
+  EXPECT_EQ(run("plan validate " + puzzle + (dir / "truncated.json").string()), 2);
+  EXPECT_EQ(run("plan validate " + puzzle + (dir / "missing.json").string()), 2);
+  // The valid plan against the bundled ring_card puzzle: another scene.
+  EXPECT_EQ(run("plan validate " + (dir / "valid.json").string()), 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace regrip::plan::test
