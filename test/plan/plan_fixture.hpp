@@ -188,6 +188,7 @@ class PlanBuilder {
 struct BuildOptions {
   double approach_drop = 0;  ///< [m]: the left gripper's approach lowered by this much (into the stand)
   double right_drop = 0;     ///< [m]: the right gripper's approach lowered by this much (onto the box)
+  bool swing_out = true;     ///< the left arm swings out before parking (else it sweeps into the right palm)
   bool strict = true;        ///< fail the test on any IK failure
 };
 
@@ -227,7 +228,7 @@ inline Plan buildHandoffPlan(const BuildOptions& o = {}) {
   // joint-space park, which would otherwise sweep the fingers up into the right palm.
   robot::ArmVector q_out = b.armJoints(L);
   q_out[0] = Setup::get().pr.model->arm(L).home[0];
-  b.jointMove(SL::kPark, L, q_out);
+  if (o.swing_out) b.jointMove(SL::kPark, L, q_out);
   b.jointMove(SL::kPark, L, Setup::get().pr.model->arm(L).home);
   // Right carries to the goal, lets go, retreats up and parks.
   b.toolMove(SL::kTransfer, R, s.in.goal * b.graspPose("top"));

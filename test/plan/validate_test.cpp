@@ -112,6 +112,28 @@ TEST(ValidatePlan, SubdividesSoNoJointMovesMoreThanTheStep) {
   EXPECT_EQ(r.states_checked, 27u);
 }
 
+TEST(ValidatePlan, ALeftParkSweepingIntoTheRightGripperIsASelfCollision) {
+  // Without swinging out first, the left arm's straight joint-space park from its
+  // retreat pose (8 cm behind the box, the right gripper holding the box from above)
+  // lifts its fingers into the right palm, which sits 4.5 to 13.5 cm above the box.
+  const Plan p = buildHandoffPlan({.swing_out = false});
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kSelfCollision) << r.str();
+  ASSERT_EQ(r.bodies.size(), 2u);
+  EXPECT_EQ(r.bodies[0].rfind("l_gripper_", 0), 0u) << r.str();
+  EXPECT_EQ(r.bodies[1], "r_gripper_palm_link");
+}
+
+TEST(ValidatePlan, AnUnheldObjectCreepingWithinTheStartToleranceIsCaught) {
+  Plan p = validPlan();
+  p.points[2].object.p.x() += 5e-5;  // 0.05 mm: within 0.1 mm of the start, but it moved
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kObjectMovedUnheld) << r.str();
+  EXPECT_EQ(r.point, 2);
+}
+
 TEST(ValidatePlan, AJointBeyondItsLimitIsCaught) {
   Plan p = validPlan();
   const auto& model = *Setup::get().pr.model;
