@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
@@ -256,6 +257,16 @@ int run(const std::string& args) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
+// Runs the CLI and returns its exit status and standard output.
+std::pair<int, std::string> capture(const std::string& args) {
+  FILE* f = popen((std::string(REGRIP_BINARY) + " " + args + " 2>/dev/null").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, f)) out.append(buf, n);
+  const int rc = pclose(f);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
 TEST(ValidatePlanCli, ExitStatusIsZeroForValidOneForInvalidTwoForBadInput) {
   const auto dir = std::filesystem::temp_directory_path() / "regrip_plan_cli_test";
   std::filesystem::create_directories(dir);
@@ -263,9 +274,20 @@ TEST(ValidatePlanCli, ExitStatusIsZeroForValidOneForInvalidTwoForBadInput) {
   writePlan(validPlan(), dir / "valid.json");
   EXPECT_EQ(run("plan validate " + puzzle + (dir / "valid.json").string()), 0);
   Plan bad = validPlan();
-  bad.points[firstHold(bad) + 10].holding.clear();
+  const int k = firstHold(bad) + 10;
+  bad.points[k].holding.clear();
   writePlan(bad, dir / "let_go.json");
-  EXPECT_EQ(run("plan validate " + puzzle + (dir / "let_go.json").string() + " --json"), 1);
+  const auto [rc, out] = capture("plan validate " + puzzle + (dir / "let_go.json").string() + " --json");
+  EXPECT_EQ(rc, 1);
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_FALSE(j["valid"].get<bool>());
+  EXPECT_EQ(j["violation"]["kind"], "not_held");
+  EXPECT_EQ(j["violation"]["point"], k);
+  EXPECT_DOUBLE_EQ(j["violation"]["time_from_start"].get<double>(), bad.points[k].time_from_start);
+  EXPECT_EQ(j["violation"]["bodies"], nlohmann::json::array({"box"}));
+  const auto [rc_text, report] = capture("plan validate " + puzzle + (dir / "let_go.json").string());
+  EXPECT_EQ(rc_text, 1);
+  EXPECT_NE(report.find("not_held"), std::string::npos) << report;
   // Truncated: the first half of the valid file.
   std::string text;
   {
