@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "regrip/core/error.hpp"
 #include "regrip/object_planning/object_query.hpp"
+#include "regrip/plan/object_path_file.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
 #include "regrip/roadmap/store.hpp"
 #include "regrip/scene/scene.hpp"
@@ -18,11 +19,6 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
-nlohmann::json pathToJson(const std::vector<Configuration>& path) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& X : path)
-    j.push_back({{"p", {X.p.x(), X.p.y(), X.p.z()}}, {"q", {X.q.w(), X.q.x(), X.q.y(), X.q.z()}}});
-  return j;
 }
 
 namespace {
@@ -56,7 +52,7 @@ int planObject(const PlanObjectOptions& o) {
   if (o.json) {
     nlohmann::json j{{"status", object_planning::toString(r.plan.status)},
                      {"problem", problem.name},
-                     {"path", pathToJson(r.path)},
+                     {"path", plan::toJson(r.path)},
                      {"length", r.length},
                      {"roadmap_vertices", r.plan.vertices},
                      {"candidates", s.candidates},
@@ -107,6 +103,7 @@ void addPlanCommands(CLI::App& app) {
   ob->add_option("--bump-height", o.params.bump_height, "q of the cost bump")->capture_default_str();
   ob->add_option("--bump-radius", o.params.bump_radius, "r of the cost bump [m, metric]")->capture_default_str();
   ob->callback([] { planObject(o); });
+  addPlanValidateCommand(*pl);
 }
 
 }  // namespace regrip::app
