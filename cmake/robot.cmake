@@ -21,3 +21,9 @@ target_link_libraries(regrip_robot PUBLIC regrip::collision PRIVATE regrip::scen
 regrip_layer(grasps)
 target_link_libraries(regrip_grasps PUBLIC regrip::robot regrip::roadmap PRIVATE TBB::tbb yaml-cpp)
 target_compile_definitions(regrip_grasps PRIVATE REGRIP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+
+# Joint-space motion planning of one arm on OMPL (docs/arm_planning.md); collision
+# comes from the caller as a validity callback.
+regrip_layer(arm_planning)
+target_include_directories(regrip_arm_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(regrip_arm_planning PUBLIC regrip::robot ${OMPL_LIBRARIES})
