@@ -37,6 +37,12 @@ class ArmMotionTest : public ::testing::Test {
   void SetUp() override {
     q_start = pr2().defaultVariables();
     for (int i = 0; i < 7; ++i) q_start[arm().variables[i]] = kStart[i];
+    // The rest of the robot away from its defaults, so that "unchanged" means
+    // "as in the start", not "as in defaultVariables()".
+    const robot::Arm& other = pr2().arm(1);
+    for (int i = 0; i < 7; ++i) q_start[other.variables[i]] = -0.1 * (i + 1);
+    q_start[arm().gripper_variable] = 0.01;
+    q_start[other.gripper_variable] = 0.02;
     q_goal = q_start;
     for (int i = 0; i < 7; ++i) q_goal[arm().variables[i]] = kGoal[i];
     boxes.a = arm().variables[0];
