@@ -291,16 +291,33 @@ ArmMotion planArmMotion(const robot::RobotModel& model, int arm, const Eigen::Ve
   const ob::PlannerPtr planner = makePlanner(si, params.planner);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerTerminationCondition ptc(
-      [&problem] { return problem.budgetSpent() || problem.timedOut() || problem.cancelled(); });
+  // The first condition that stops the planner decides the status: a run that
+  // spent its check budget is kNoPath even if the clock ran out while it stopped.
+  enum class Stop { kNone, kCancel, kBudget, kTime };
+  std::atomic<Stop> stop{Stop::kNone};
+  const ob::PlannerTerminationCondition ptc([&problem, &stop] {
+    if (stop.load() != Stop::kNone) return true;
+    const Stop now = problem.cancelled()     ? Stop::kCancel
+                     : problem.budgetSpent() ? Stop::kBudget
+                     : problem.timedOut()    ? Stop::kTime
+                                             : Stop::kNone;
+    Stop expected = Stop::kNone;
+    if (now != Stop::kNone) stop.compare_exchange_strong(expected, now);
+    return now != Stop::kNone;
+  });
   const ob::PlannerStatus solved = planner->solve(ptc);
-  if (problem.cancelled()) return finish(m, problem, ArmMotionStatus::kCancelled, "cancelled while planning");
+  if (stop.load() == Stop::kCancel || problem.cancelled())
+    return finish(m, problem, ArmMotionStatus::kCancelled, "cancelled while planning");
   if (solved != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
-    if (problem.timedOut() && !problem.budgetSpent())
-      return finish(m, problem, ArmMotionStatus::kTimeout, "time budget reached while planning");
-    return finish(m, problem, ArmMotionStatus::kNoPath,
-                  problem.budgetSpent() ? "check budget spent without a path"
-                                        : std::string("planner ended without a path: ") + solved.asString());
+    switch (stop.load()) {
+      case Stop::kTime:
+        return finish(m, problem, ArmMotionStatus::kTimeout, "time budget reached while planning");
+      case Stop::kBudget:
+        return finish(m, problem, ArmMotionStatus::kNoPath, "check budget spent without a path");
+      default:
+        return finish(m, problem, ArmMotionStatus::kNoPath,
+                      std::string("planner ended without a path: ") + solved.asString());
+    }
   }
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   m.method = ArmMotionMethod::kPlanned;

@@ -17,6 +17,13 @@
 #include "regrip/core/error.hpp"
 
 namespace regrip::arm_planning {
+
+// Readable gtest messages for the result's enums (found by argument-dependent lookup).
+void PrintTo(ArmMotionStatus s, std::ostream* os) { *os << toString(s); }
+void PrintTo(ArmMotionMethod m, std::ostream* os) {
+  *os << (m == ArmMotionMethod::kStraight ? "straight" : m == ArmMotionMethod::kPlanned ? "planned" : "none");
+}
+
 namespace {
 
 using test::ForbiddenBoxes;
@@ -161,7 +168,7 @@ TEST_F(ArmMotionTest, WalledInGoalEndsOnTheCheckBudget) {
   boxes.boxes = {{1.2, 1.35, -1.4, -0.6}, {1.85, 2.0, -1.4, -0.6}, {1.2, 2.0, -1.4, -1.25}, {1.2, 2.0, -0.75, -0.6}};
   params.check_budget = 20000;
   const ArmMotion m = planArmMotion(pr2(), kArm, q_start, kGoal, boxes.callback(), params);
-  EXPECT_EQ(m.status, ArmMotionStatus::kNoPath) << toString(m.status) << ": " << m.message;
+  EXPECT_EQ(m.status, ArmMotionStatus::kNoPath) << m.message;
   EXPECT_TRUE(m.waypoints.empty());
   EXPECT_GE(m.checks, 20000u);
   EXPECT_LT(m.checks, 40000u);  // stops soon after the budget, not at the 120 s guard

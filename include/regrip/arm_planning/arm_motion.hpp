@@ -30,9 +30,10 @@ struct ArmMotionParams {
   /// Wall-clock guard for the whole call [s]; reaching it ends the call with
   /// kTimeout. A guard only: results that depend on it are not reproducible.
   double time_budget_s = 10.0;
-  /// The deterministic budget: validity calls for the whole call (straight motion,
-  /// planning, shortcutting, re-validation). The planner stops when it is spent
-  /// (kNoPath); shortcutting stops early and keeps the path it has.
+  /// The deterministic budget: validity calls for the whole call. The planner
+  /// stops when it is spent (kNoPath); shortcutting stops early and keeps the path
+  /// it has; the final re-check of the result always runs (about path length /
+  /// resolution calls more).
   std::uint64_t check_budget = 200000;
   /// Largest step of any single joint between two checked states [rad; m for a
   /// prismatic joint]. The default, 0.01 rad, moves a point 1 m from the axis by at
