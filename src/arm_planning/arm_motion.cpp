@@ -182,7 +182,10 @@ class ArmMotionValidator : public ob::MotionValidator {
 };
 
 /// Continuous joints get a full turn of room beyond the start and the goal
-/// (arm_motion.hpp): enough for any motion between them, and no wrap-around.
+/// (arm_motion.hpp): enough for any motion between them, and no wrap-around. The
+/// other bounds are the limits widened to the start and the goal, which
+/// KinematicChain::withinLimits accepts up to a tolerance that OMPL's bounds check
+/// does not have.
 ob::RealVectorBounds armBounds(const robot::KinematicChain& chain, const robot::ArmVector& q_start,
                                const robot::ArmVector& q_goal) {
   ob::RealVectorBounds bounds(chain.dof());
@@ -191,8 +194,8 @@ ob::RealVectorBounds armBounds(const robot::KinematicChain& chain, const robot::
       bounds.setLow(i, std::min(q_start[i], q_goal[i]) - std::numbers::pi);
       bounds.setHigh(i, std::max(q_start[i], q_goal[i]) + std::numbers::pi);
     } else {
-      bounds.setLow(i, chain.lower()[i]);
-      bounds.setHigh(i, chain.upper()[i]);
+      bounds.setLow(i, std::min({chain.lower()[i], q_start[i], q_goal[i]}));
+      bounds.setHigh(i, std::max({chain.upper()[i], q_start[i], q_goal[i]}));
     }
   }
   return bounds;

@@ -80,8 +80,8 @@ class ArmMotionTest : public ::testing::Test {
           EXPECT_GE(x, std::min(kStart[i], kGoal[i]) - std::numbers::pi);
           EXPECT_LE(x, std::max(kStart[i], kGoal[i]) + std::numbers::pi);
         } else {
-          EXPECT_GE(x, chain.lower()[i]) << chain.joint(i).name;
-          EXPECT_LE(x, chain.upper()[i]) << chain.joint(i).name;
+          EXPECT_GE(x, chain.lower()[i] - 1e-9) << chain.joint(i).name;  // withinLimits' tolerance
+          EXPECT_LE(x, chain.upper()[i] + 1e-9) << chain.joint(i).name;
         }
       }
     }
@@ -150,6 +150,17 @@ TEST_F(ArmMotionTest, StartOrGoalInsideTheBox) {
   m = planArmMotion(pr2(), kArm, q_start, kGoal, boxes.callback(), params);
   EXPECT_EQ(m.status, ArmMotionStatus::kGoalInvalid);
   EXPECT_TRUE(m.waypoints.empty());
+}
+
+TEST_F(ArmMotionTest, StartOnItsLimitWithinTheTolerance) {
+  // The elbow 1e-10 rad past its upper limit 0: within KinematicChain's 1e-9
+  // tolerance, so a valid start. The line from (pan, elbow) = (0, 0) to (1.6, -1)
+  // passes (0.8, -0.5), inside the box: the planner must accept this start.
+  q_start[arm().variables[3]] = 1e-10;
+  boxes.boxes = {kBox};
+  const ArmMotion m = planArmMotion(pr2(), kArm, q_start, kGoal, boxes.callback(), params);
+  expectValidMotion(m, boxes);
+  EXPECT_EQ(m.method, ArmMotionMethod::kPlanned);
 }
 
 TEST_F(ArmMotionTest, StartOrGoalOutsideTheLimits) {
