@@ -27,8 +27,9 @@ namespace regrip::arm_planning {
 struct ArmMotionParams {
   /// OMPL geometric planner: "RRTConnect", "RRT", "BiTRRT", "PRM" or "KPIECE1".
   std::string planner = "RRTConnect";
-  /// Wall-clock guard for the whole call [s]; reaching it ends the call with
-  /// kTimeout. A guard only: results that depend on it are not reproducible.
+  /// Wall-clock guard for the whole call [s]: reached while planning, the call
+  /// ends with kTimeout; while shortcutting, shortcutting stops and the path so far
+  /// is the result. A guard only: results that depend on it are not reproducible.
   double time_budget_s = 10.0;
   /// The deterministic budget: validity calls for the whole call. The planner
   /// stops when it is spent (kNoPath); shortcutting stops early and keeps the path
