@@ -181,7 +181,7 @@ class ArmMotionValidator : public ob::MotionValidator {
   const ArmProblem& problem_;
 };
 
-/// Continuous joints get a full turn of room beyond the start and the goal
+/// Continuous joints get half a turn of room beyond the start and the goal
 /// (arm_motion.hpp): enough for any motion between them, and no wrap-around. The
 /// other bounds are the limits widened to the start and the goal, which
 /// KinematicChain::withinLimits accepts up to a tolerance that OMPL's bounds check

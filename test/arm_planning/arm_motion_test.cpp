@@ -76,7 +76,7 @@ class ArmMotionTest : public ::testing::Test {
       }
       for (int i = 0; i < 7; ++i) {
         const double x = q[arm().variables[i]];
-        if (chain.joint(i).continuous) {  // the documented range: a full turn beyond start and goal
+        if (chain.joint(i).continuous) {  // the documented range: half a turn beyond start and goal
           EXPECT_GE(x, std::min(kStart[i], kGoal[i]) - std::numbers::pi);
           EXPECT_LE(x, std::max(kStart[i], kGoal[i]) + std::numbers::pi);
         } else {

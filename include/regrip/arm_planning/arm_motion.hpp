@@ -102,7 +102,7 @@ struct [[nodiscard]] ArmMotion {
 ///
 /// Joint space: the chain's joints with the chain's limits. A continuous joint (no
 /// limits) is planned without wrap-around, as the unwrapped angle, bounded to
-/// [min(start, goal) - pi, max(start, goal) + pi]: a full turn of room on either
+/// [min(start, goal) - pi, max(start, goal) + pi]: half a turn of room beyond either
 /// side, and the waypoints stay continuous in the joint value (no 2 pi jumps),
 /// which the plan's time parametrization and validator need.
 ///
