@@ -21,3 +21,7 @@ target_link_libraries(regrip_robot PUBLIC regrip::collision PRIVATE regrip::scen
 regrip_layer(grasps)
 target_link_libraries(regrip_grasps PUBLIC regrip::robot regrip::roadmap PRIVATE TBB::tbb yaml-cpp)
 target_compile_definitions(regrip_grasps PRIVATE REGRIP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+
+# The manipulation level (paper III-D): grasp-sequence search over a mockable model.
+regrip_layer(manipulation)
+target_link_libraries(regrip_manipulation PUBLIC regrip::grasps regrip::object_planning PRIVATE TBB::tbb)

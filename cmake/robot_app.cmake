@@ -13,6 +13,7 @@ if(REGRIP_BUILD_TESTS AND COMMAND regrip_test_binary)
     set(CMAKE_CURRENT_SOURCE_DIR ${CMAKE_SOURCE_DIR}/test)
     regrip_test_binary(robot regrip::robot)
     regrip_test_binary(grasps regrip::grasps)
+    regrip_test_binary(manipulation regrip::manipulation)
   endfunction()
   regrip_robot_tests()
   # The CLI exit-status tests run the regrip executable.

@@ -1,0 +1,286 @@
+#include "regrip/manipulation/grasp_sequence.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "regrip/core/error.hpp"
+
+namespace regrip::manipulation {
+
+const char* toString(GraspVerdict v) {
+  switch (v) {
+    case GraspVerdict::kFeasible:
+      return "feasible";
+    case GraspVerdict::kOutOfReach:
+      return "out of reach";
+    case GraspVerdict::kNoIk:
+      return "no IK";
+    case GraspVerdict::kCollision:
+      return "collision";
+    case GraspVerdict::kApproachBlocked:
+      return "approach blocked";
+    case GraspVerdict::kRetreatBlocked:
+      return "retreat blocked";
+    case GraspVerdict::kExcluded:
+      return "excluded";
+  }
+  return "?";
+}
+
+const char* toString(FollowStop s) {
+  switch (s) {
+    case FollowStop::kEndOfPath:
+      return "end of path";
+    case FollowStop::kLimit:
+      return "limit";
+    case FollowStop::kNoIk:
+      return "no IK";
+    case FollowStop::kIkJump:
+      return "IK jump";
+    case FollowStop::kCollision:
+      return "collision";
+  }
+  return "?";
+}
+
+const char* toString(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::kComplete:
+      return "complete";
+    case SearchStatus::kDeadEnds:
+      return "dead_ends";
+    case SearchStatus::kExhausted:
+      return "exhausted";
+  }
+  return "?";
+}
+
+void SearchParams::validate() const {
+  if (m < 0) throw InputError("", "m", "must be >= 0 (0: all grasps)");
+  if (max_dead_ends < 1) throw InputError("", "max_dead_ends", "must be at least 1");
+  if (threads < 0) throw InputError("", "threads", "must be >= 0 (0: all cores)");
+  if (!(lockstep_chunk > 0) || !std::isfinite(lockstep_chunk))
+    throw InputError("", "lockstep_chunk", "must be a positive number");
+  if (!(min_progress > 0) || !std::isfinite(min_progress))
+    throw InputError("", "min_progress", "must be a positive number");
+}
+
+namespace {
+
+/// A tested grasp that continues: its check and how far it goes.
+struct Option {
+  RankedGrasp grasp;
+  int rank = 0;  ///< position in the selection point's ranking (ties go to the better rank)
+  GraspCheck check;
+  FollowResult follow;
+};
+
+/// A moment where a grasp had to be chosen (paper III-D: "the previous moment
+/// where a grasp selection was needed").
+struct Selection {
+  double y = 0;
+  std::optional<ArmOnPath> holder;  ///< the arm handing over; none at the start
+  std::vector<RankedGrasp> ranked;
+  std::size_t tested = 0;       ///< ranked[0, tested) have been evaluated
+  std::vector<Option> options;  ///< continuing options, in the order they are taken
+  std::size_t next = 0;         ///< options[0, next) have been taken
+};
+
+/// Appends `more` to `into` (the first state of `more` repeats the last of `into`).
+void appendTrack(Track& into, const Track& more) {
+  const std::size_t first = into.s.empty() ? 0 : 1;
+  for (std::size_t i = first; i < more.s.size(); ++i) {
+    into.s.push_back(more.s[i]);
+    into.q.push_back(more.q[i]);
+  }
+}
+
+class Search {
+ public:
+  Search(const SearchModel& model, const SearchParams& params, const DeadEndFn& on_dead_end)
+      : model_(model), params_(params), on_dead_end_(on_dead_end), L_(model.pathLength()) {
+    params_.validate();
+    if (params_.threads != 1) arena_.emplace(params_.threads > 0 ? params_.threads : int(tbb::task_arena::automatic));
+  }
+
+  SearchResult run() {
+    open(0.0, std::nullopt);
+    while (true) {
+      Selection& sel = stack_.back();
+      const Option* opt = nextOption(sel);
+      if (!opt) {
+        // No grasp continues here: a dead end. Back to the previous selection point.
+        ++out_.stats.dead_ends;
+        out_.dead_ends.push_back(sel.y);
+        if (on_dead_end_) on_dead_end_(sel.y);
+        stack_.pop_back();
+        if (int(out_.dead_ends.size()) >= params_.max_dead_ends) return finish(SearchStatus::kDeadEnds);
+        if (stack_.empty()) return finish(SearchStatus::kExhausted);
+        continue;
+      }
+      if (opt->follow.reach >= L_ - 1e-12) return finish(SearchStatus::kComplete);
+      // The holder cannot go on past its reach: hand off there, at its last feasible state.
+      open(opt->follow.reach, ArmOnPath{opt->grasp.arm, opt->grasp.grasp, opt->follow.reach, opt->follow.q});
+    }
+  }
+
+ private:
+  void open(double y, std::optional<ArmOnPath> holder) {
+    Selection sel;
+    sel.y = y;
+    sel.holder = holder;
+    if (!holder) {
+      sel.ranked = model_.rank(y, -1);
+    } else {
+      // Every other arm may take over; with two arms, the other one.
+      for (int a = 0; a < model_.armCount(); ++a)
+        if (a != holder->arm) {
+          auto r = model_.rank(y, a);
+          sel.ranked.insert(sel.ranked.end(), r.begin(), r.end());
+        }
+      if (model_.armCount() > 2)
+        std::stable_sort(sel.ranked.begin(), sel.ranked.end(),
+                         [](const RankedGrasp& a, const RankedGrasp& b) { return a.strength > b.strength; });
+    }
+    ++out_.stats.selections;
+    stack_.push_back(std::move(sel));
+  }
+
+  /// The next option of `sel`, evaluating more candidates when those in hand are
+  /// spent: the first m, then (only if they are spent) all the rest.
+  const Option* nextOption(Selection& sel) {
+    while (sel.next >= sel.options.size()) {
+      if (sel.tested >= sel.ranked.size()) return nullptr;
+      const std::size_t end = (sel.tested == 0 && params_.m > 0)
+                                  ? std::min<std::size_t>(sel.ranked.size(), std::size_t(params_.m))
+                                  : sel.ranked.size();
+      auto fresh = evaluate(sel, sel.tested, end);
+      sel.tested = end;
+      // Longest continuation first; equal reaches in rank order.
+      std::stable_sort(fresh.begin(), fresh.end(), [](const Option& a, const Option& b) {
+        return a.follow.reach != b.follow.reach ? a.follow.reach > b.follow.reach : a.rank < b.rank;
+      });
+      sel.options.insert(sel.options.end(), fresh.begin(), fresh.end());
+    }
+    return &sel.options[sel.next++];
+  }
+
+  /// Runs f(i) for i in [0, n), on the arena when there is one; each i writes only its own slot.
+  template <typename F>
+  void forEach(std::size_t n, const F& f) {
+    if (!arena_ || n < 2) {
+      for (std::size_t i = 0; i < n; ++i) f(i);
+      return;
+    }
+    arena_->execute([&] { tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { f(i); }); });
+  }
+
+  std::vector<Option> evaluate(const Selection& sel, std::size_t begin, std::size_t end) {
+    const std::size_t n = end - begin;
+    std::vector<Option> cand(n);
+    const ArmOnPath* holder = sel.holder ? &*sel.holder : nullptr;
+    forEach(n, [&](std::size_t i) {
+      Option& o = cand[i];
+      o.grasp = sel.ranked[begin + i];
+      o.rank = int(begin + i);
+      o.check = model_.checkGrasp(o.grasp.arm, o.grasp.grasp, sel.y, holder);
+    });
+    out_.stats.grasps_tested += int(n);
+    std::vector<std::size_t> feasible;
+    for (std::size_t i = 0; i < n; ++i)
+      if (cand[i].check.feasible()) feasible.push_back(i);
+    if (params_.evaluation == Evaluation::kLockstep)
+      followLockstep(sel.y, cand, feasible);
+    else
+      followEach(sel.y, cand, feasible);
+    std::vector<Option> out;
+    for (std::size_t i : feasible)
+      if (cand[i].follow.reach > sel.y + params_.min_progress) out.push_back(std::move(cand[i]));
+    return out;
+  }
+
+  ArmOnPath startOf(const Option& o, double y) const { return {o.grasp.arm, o.grasp.grasp, y, o.check.q}; }
+
+  void followEach(double y, std::vector<Option>& cand, const std::vector<std::size_t>& idx) {
+    forEach(idx.size(), [&](std::size_t k) { cand[idx[k]].follow = model_.follow(startOf(cand[idx[k]], y), L_); });
+    for (std::size_t i : idx) {
+      ++out_.stats.follows;
+      out_.stats.followed += cand[i].follow.reach - y;
+    }
+  }
+
+  // Every live candidate advances one chunk a round; a candidate that stops short
+  // of the round's frontier is finished. Once at most one is live, the longest is
+  // decided: the live one. It is followed on to its end (it becomes the hold). The
+  // others are never followed past the frontier where the decision fell.
+  void followLockstep(double y, std::vector<Option>& cand, const std::vector<std::size_t>& idx) {
+    std::vector<std::size_t> live = idx;
+    for (std::size_t i : live) {
+      cand[i].follow.reach = y;
+      cand[i].follow.q = cand[i].check.q;
+      cand[i].follow.track = {};
+    }
+    double frontier = y;
+    while (!live.empty()) {
+      const bool decided = live.size() == 1;
+      frontier = decided ? L_ : std::min(L_, frontier + params_.lockstep_chunk);
+      std::vector<FollowResult> step(live.size());
+      forEach(live.size(), [&](std::size_t k) {
+        const Option& o = cand[live[k]];
+        step[k] = model_.follow({o.grasp.arm, o.grasp.grasp, o.follow.reach, o.follow.q}, frontier);
+      });
+      std::vector<std::size_t> still;
+      for (std::size_t k = 0; k < live.size(); ++k) {
+        Option& o = cand[live[k]];
+        ++out_.stats.follows;
+        out_.stats.followed += step[k].reach - o.follow.reach;
+        appendTrack(o.follow.track, step[k].track);
+        o.follow.reach = step[k].reach;
+        o.follow.q = step[k].q;
+        o.follow.stop = step[k].stop;
+        if (step[k].stop == FollowStop::kLimit && step[k].reach < L_ - 1e-12) still.push_back(live[k]);
+      }
+      // Several candidates at the end of the path: all tie at the end; nothing is
+      // left to decide, and they stop together.
+      live = std::move(still);
+    }
+  }
+
+  SearchResult finish(SearchStatus status) {
+    out_.status = status;
+    if (status == SearchStatus::kComplete)
+      for (const Selection& sel : stack_) {
+        const Option& o = sel.options[sel.next - 1];
+        Hold h;
+        h.arm = o.grasp.arm;
+        h.grasp = o.grasp.grasp;
+        h.from = sel.y;
+        h.to = o.follow.reach;
+        h.q_from = o.check.q;
+        h.stop = o.follow.stop;
+        h.track = o.follow.track;
+        out_.holds.push_back(std::move(h));
+      }
+    return std::move(out_);
+  }
+
+  const SearchModel& model_;
+  SearchParams params_;
+  const DeadEndFn& on_dead_end_;
+  const double L_;
+  std::optional<tbb::task_arena> arena_;
+  std::vector<Selection> stack_;
+  SearchResult out_;
+};
+
+}  // namespace
+
+SearchResult searchGraspSequence(const SearchModel& model, const SearchParams& params, const DeadEndFn& on_dead_end) {
+  return Search(model, params, on_dead_end).run();
+}
+
+}  // namespace regrip::manipulation
