@@ -1,0 +1,118 @@
+#include "regrip/manipulation/query_loop.hpp"
+
+#include <cmath>
+
+#include "regrip/core/error.hpp"
+
+namespace regrip::manipulation {
+
+const char* toString(QueryStatus s) {
+  switch (s) {
+    case QueryStatus::kSolved:
+      return "solved";
+    case QueryStatus::kNoObjectPath:
+      return "no_object_path";
+    case QueryStatus::kPathsSpent:
+      return "object_paths_spent";
+    case QueryStatus::kTimeBudget:
+      return "time_budget";
+  }
+  return "?";
+}
+
+void QueryLoopParams::validate() const {
+  search.validate();
+  if (max_object_paths < 1) throw InputError("", "max_object_paths", "must be at least 1");
+  if (!(time_budget_s > 0) || !std::isfinite(time_budget_s))
+    throw InputError("", "time_budget_s", "must be a positive number");
+  if (unbump_points < 0) throw InputError("", "unbump_points", "must be >= 0");
+}
+
+namespace {
+
+/// Searches and extracts on one path until solved or out of dead ends.
+PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& path, const QueryLoopParams& params,
+                          std::vector<Hold>& holds, std::string& why) {
+  PathAttempt att;
+  SearchModel& model = world.searchModel(path);
+  att.length = model.pathLength();
+  const DeadEndFn bump = [&](double s) { world.bump(path, s, +1.0); };
+  while (att.dead_ends < params.search.max_dead_ends) {
+    // The dead ends of earlier searches on this path count against its limit.
+    SearchParams sp = params.search;
+    sp.max_dead_ends = params.search.max_dead_ends - att.dead_ends;
+    double t = world.elapsed();
+    SearchResult r = searchGraspSequence(model, sp, bump);
+    att.search_s += world.elapsed() - t;
+    ++att.searches;
+    att.search = r.status;
+    att.grasps_tested += r.stats.grasps_tested;
+    att.dead_ends += r.stats.dead_ends;
+    if (!r.complete()) {
+      why =
+          std::string("grasp search: ") + toString(r.status) + " after " + std::to_string(att.dead_ends) + " dead ends";
+      return att;
+    }
+    t = world.elapsed();
+    const ExtractOutcome ex = world.extract(r.holds);
+    att.extraction_s += world.elapsed() - t;
+    if (ex.ok) {
+      att.solved = true;
+      att.switches = r.switches();
+      holds = std::move(r.holds);
+      return att;
+    }
+    // A switch extraction cannot carry out is a dead end there (III-D's rule, applied
+    // to what the search could not see): bump, refuse that grasp there, search again.
+    REGRIP_CHECK(ex.hold >= 0 && ex.hold < int(r.holds.size()), "extraction failed at no hold");
+    const Hold& h = r.holds[ex.hold];
+    ++att.extraction_failures;
+    ++att.dead_ends;
+    world.bump(path, h.from, +1.0);
+    world.exclude(h.arm, h.grasp, h.from);
+    why = "plan extraction: " + ex.why;
+  }
+  return att;
+}
+
+}  // namespace
+
+QueryOutcome runQuery(QueryWorld& world, const QueryLoopParams& params) {
+  params.validate();
+  QueryOutcome out;
+  std::string why = "no object path tried";
+  for (int k = 0; k < params.max_object_paths; ++k) {
+    if (world.elapsed() > params.time_budget_s) {
+      out.status = QueryStatus::kTimeBudget;
+      out.reason = "time budget spent after " + std::to_string(k) + " object path(s); last: " + why;
+      return out;
+    }
+    const double t = world.elapsed();
+    ObjectPathCandidate cand = world.planObjectPath();
+    const double object_s = world.elapsed() - t;
+    if (cand.path.empty()) {
+      out.status = k == 0 ? QueryStatus::kNoObjectPath : QueryStatus::kPathsSpent;
+      out.reason = "no object path: " + cand.why_none + (k == 0 ? "" : "; before that: " + why);
+      return out;
+    }
+    std::vector<Hold> holds;
+    PathAttempt att = followOnePath(world, cand.path, params, holds, why);
+    att.object_s = object_s;
+    out.attempts.push_back(att);
+    if (att.solved) {
+      // Reward the followed path (III-D): unbumps at evenly spaced points, not
+      // assumed to be roadmap vertices.
+      for (int i = 0; i < params.unbump_points; ++i)
+        world.bump(cand.path, att.length * (i + 0.5) / params.unbump_points, -1.0);
+      out.status = QueryStatus::kSolved;
+      out.holds = std::move(holds);
+      out.path = std::move(cand.path);
+      return out;
+    }
+  }
+  out.status = QueryStatus::kPathsSpent;
+  out.reason = std::to_string(params.max_object_paths) + " object path(s) tried, none followed; last: " + why;
+  return out;
+}
+
+}  // namespace regrip::manipulation
