@@ -104,7 +104,7 @@ PoseFeasibility checkAtPose(const GraspChecker& checker, GraspWorkspace& ws, int
 
 PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
                            const std::vector<Configuration>& path, double start, const ArmVector& q_start, Rng& rng,
-                           double max_distance, const RobotContext& context) {
+                           double max_distance, const RobotContext& context, FollowedStates* states) {
   REGRIP_CHECK(path.size() >= 1, "empty path");
   REGRIP_CHECK(checker.graspForArm(arm, grasp), "grasp is not for this arm");
   const auto& model = checker.model();
@@ -112,6 +112,10 @@ PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int 
   const Metric& metric = checker.metric();
   PathFeasibility out;
   out.q = q_start;
+  if (states) {
+    states->s.assign(1, std::max(0.0, start));
+    states->q.assign(1, q_start);
+  }
   if (max_distance <= 0) {
     out.stop = Stop::kLimit;
     return out;
@@ -160,6 +164,10 @@ PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int 
         return out;
       }
       out.q = ik.q;
+      if (states) {
+        states->s.push_back(start + here);
+        states->q.push_back(ik.q);
+      }
       if (at_limit) {
         out.stop = Stop::kLimit;
         out.distance = here;

@@ -119,6 +119,14 @@ struct [[nodiscard]] PoseFeasibility {
 PoseFeasibility checkAtPose(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
                             const Configuration& X_WO, Rng& rng, const RobotContext& context = {});
 
+/// The states followPath accepted, for a caller that replays them (plan
+/// extraction): s[i] the path distance [metric units, from the path's start] and
+/// q[i] the arm's joints there; the start state first, the last usable one last.
+struct FollowedStates {
+  std::vector<double> s;
+  std::vector<robot::ArmVector> q;
+};
+
 struct [[nodiscard]] PathFeasibility {
   Stop stop = Stop::kNoIk;
   double distance = 0;                            ///< how far [metric units] from the start point the grasp was used
@@ -139,7 +147,7 @@ struct [[nodiscard]] PathFeasibility {
 PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int arm, int grasp,
                            const std::vector<Configuration>& path, double start, const robot::ArmVector& q_start,
                            Rng& rng, double max_distance = std::numeric_limits<double>::infinity(),
-                           const RobotContext& context = {});
+                           const RobotContext& context = {}, FollowedStates* states = nullptr);
 
 /// checkAtPose at the start point, then followPath from there; distance 0 and the
 /// reason when the grasp is infeasible at the start.

@@ -57,6 +57,8 @@ class KinematicChain {
 
   int dof() const { return dof_; }
   const ChainJoint& joint(int i) const { return joints_[i]; }
+  /// From the last joint's frame (after its motion) to the tool frame.
+  const Frame& tip() const { return X_tip_; }
   const ArmVector& lower() const { return lower_; }  ///< continuous joints: -inf
   const ArmVector& upper() const { return upper_; }  ///< continuous joints: +inf
 
