@@ -185,6 +185,21 @@ TEST_F(ArmMotionTest, WalledInGoalEndsOnTheCheckBudget) {
   EXPECT_LT(m.checks, 40000u);  // stops soon after the budget, not at the 120 s guard
 }
 
+TEST_F(ArmMotionTest, TimeGuardsEndPlanningAndShortcutting) {
+  // Guards of 1 ns have passed by the time the planner or the simplifier first asks:
+  // the outcome does not depend on how fast this machine is.
+  boxes.boxes = {kBox};
+  params.time_budget_s = 1e-9;
+  ArmMotion m = planArmMotion(pr2(), kArm, q_start, kGoal, boxes.callback(), params);
+  EXPECT_EQ(m.status, ArmMotionStatus::kTimeout) << m.message;
+  EXPECT_TRUE(m.waypoints.empty());
+  params.time_budget_s = 120;
+  params.simplify_time_s = 1e-9;  // a path, but no shortcut round
+  m = planArmMotion(pr2(), kArm, q_start, kGoal, boxes.callback(), params);
+  expectValidMotion(m, boxes);
+  EXPECT_EQ(m.shortcut, ArmShortcut::kNoGain);
+}
+
 TEST_F(ArmMotionTest, CancelledBeforePlanning) {
   boxes.boxes = {kBox};
   const std::atomic<bool> cancel{true};
