@@ -135,6 +135,29 @@ TEST(ValidatePlan, AnUnheldObjectCreepingWithinTheStartToleranceIsCaught) {
   EXPECT_EQ(r.point, 2);
 }
 
+TEST(ValidatePlan, AnObjectInsideTheStandIsAnObjectCollision) {
+  // One point, nobody holding, the box 1 cm lower than its start: its bottom face at
+  // z = 0.775, 9 mm below the stand's top (0.784). Start and goal are put there so
+  // that only the collision is wrong.
+  Plan p = validPlan();
+  p.points = {p.points[0]};
+  p.segments.clear();
+  ValidationInputs in = Setup::get().in;
+  in.start.p.z() -= 0.01;
+  in.goal = in.start;
+  p.points[0].object = in.start;
+  const ValidationReport r = validatePlan(p, in);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kObjectCollision) << r.str();
+  EXPECT_EQ(r.bodies, (std::vector<std::string>{"box", "start_stand"}));
+  // 12 mm higher (2 mm above its real start), the box floats 3 mm above the stand: valid.
+  in.start.p.z() += 0.012;
+  in.goal = in.start;
+  p.points[0].object = in.start;
+  const ValidationReport ok = validatePlan(p, in);
+  EXPECT_TRUE(ok.valid) << ok.str();
+}
+
 TEST(ValidatePlan, AJointBeyondItsLimitIsCaught) {
   Plan p = validPlan();
   const auto& model = *Setup::get().pr.model;

@@ -5,6 +5,7 @@
 // the search's feasibility code or RobotCollisionChecker, so a bug there cannot hide
 // itself here. What it checks, and at which resolution, is in docs/formats.md
 // ("Plan validation").
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
