@@ -12,13 +12,15 @@
 #include "app/viewer/page_writer.hpp"
 #include "app/viewer/view_data.hpp"
 #include "regrip/core/error.hpp"
+#include "regrip/plan/plan.hpp"
+#include "regrip/plan/validate.hpp"
 
 namespace regrip::app {
 
 namespace {
 
 struct ViewOptions {
-  std::string puzzle, store, problem, path, out, png, at = "0", zone, frame = "scene";
+  std::string puzzle, store, problem, path, plan, out, png, at = "0", zone, frame = "scene";
   std::vector<std::string> joints;
   bool robot = false, no_robot = false;
   int width = 800, height = 600;
@@ -35,11 +37,33 @@ void view(const ViewOptions& o) {
   }
   viewer::ViewInputs in;
   in.puzzle = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
+  if (!o.path.empty() && !o.plan.empty())
+    throw InputError("", "--plan", "give --path (an object path) or --plan (a whole plan), not both");
   if (!o.path.empty()) in.path = viewer::readObjectPath(o.path);
+  if (!o.plan.empty()) {
+    in.plan = plan::readPlan(o.plan);
+    in.plan_file = o.plan;
+    // A plan for another scene or problem is bad input: name the plan file.
+    try {
+      plan::checkPuzzle(*in.plan, {in.puzzle.scene.name, in.puzzle.scene.geometryHash()});
+    } catch (const InputError& e) {
+      throw InputError(o.plan, e.field(), e.message());
+    }
+    try {
+      (void)in.puzzle.problems.get(in.plan->problem);
+    } catch (const InputError& e) {
+      throw InputError(o.plan, "problem", e.message() + " (in " + e.file() + ")");
+    }
+    if (!o.problem.empty() && o.problem != in.plan->problem)
+      throw InputError(o.plan, "problem",
+                       "the plan is for problem '" + in.plan->problem + "', not '" + o.problem + "' (--problem)");
+  }
   if (!o.problem.empty()) {
     in.problem = o.problem;
   } else if (in.path && !in.path->problem.empty()) {
     in.problem = in.path->problem;  // the path file names the problem it solves
+  } else if (in.plan) {
+    in.problem = in.plan->problem;  // the plan names the problem it solves
   }
   if (in.problem) (void)in.puzzle.problems.get(*in.problem);  // unknown name: InputError now
   if (!o.store.empty()) in.store = o.store;
@@ -94,6 +118,9 @@ void addViewCommands(CLI::App& app) {
                 "problem whose start and goal (and obstacles) to show; default: the path file's");
   v->add_option("--store", o.store, "roadmap store: show its vertices and edges, coloured by vertex cost");
   v->add_option("--path", o.path, "object path to animate: the JSON of `regrip plan object --json`");
+  v->add_option("--plan", o.plan,
+                "whole two-arm plan to play (regrip-plan/1, docs/formats.md): both arms, the object, who holds it; "
+                "its problem is shown");
   v->add_flag("--robot", o.robot, "draw the robot's collision bodies (the default when the puzzle has a robot.yaml)");
   v->add_flag("--no-robot", o.no_robot, "leave the robot out");
   v->add_option("--joints", o.joints,
@@ -112,7 +139,8 @@ void addViewCommands(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   v->add_option("-o,--out", o.out, "output HTML file");
   v->add_option("--png", o.png, "also take a screenshot in headless Chromium into this PNG file");
-  v->add_option("--at", o.at, "time on the timeline for --png [s], or 'start' / 'goal'")->capture_default_str();
+  v->add_option("--at", o.at, "time on the timeline for --png [s] (with --plan: time_from_start), or 'start' / 'goal'")
+      ->capture_default_str();
   v->add_option("--width", o.width, "--png width [px]")->capture_default_str()->check(CLI::Range(64, 4096));
   v->add_option("--height", o.height, "--png height [px]")->capture_default_str()->check(CLI::Range(64, 4096));
   v->callback([] { view(o); });

@@ -3,13 +3,12 @@
 //
 // Layers (each a module): scene_layer (objects, ghosts), roadmap_layer, path_layer,
 // robot_layer (the robot's collision bodies, posed from C++ forward kinematics) and
-// zones_layer (grasp zones as roadmap colours, the feasible grasps of a vertex).
-// The later `plan` section of the data (docs/viewer.md) comes as one more layer: a
-// track for both arms and the object and a timeline marker per grasp switch
-// (Timeline.addMarker).
+// zones_layer (grasp zones as roadmap colours, the feasible grasps of a vertex) and
+// plan_layer (a whole two-arm plan: a track for every link and the object, a
+// timeline mark per grasp switch and a band per labelled segment).
 //
 // URL hash: #at=<seconds>|start|goal pauses the timeline at that time (--png --at
-// uses it; read at load and on every hash change); without it a path plays.
+// uses it; read at load and on every hash change); without it a path or plan plays.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { readData } from './data.js';
@@ -18,6 +17,7 @@ import { buildScene, buildMovable } from './scene_layer.js';
 import { buildRoadmap } from './roadmap_layer.js';
 import { buildPath } from './path_layer.js';
 import { buildRobot } from './robot_layer.js';
+import { buildPlan, holdersText, SEGMENT_COLORS } from './plan_layer.js';
 import { buildZones, INFEASIBLE_COLOR, UNKNOWN_COLOR } from './zones_layer.js';
 import { Timeline } from './timeline.js';
 import { applyPose } from './poses.js';
@@ -125,10 +125,23 @@ function start(doc, win) {
     bounds.union(path.bounds);
   }
 
-  // The camera frames the scene and the path; with data.view.frame = "roadmap"
+  // The camera frames the scene and the path (or the plan's object); with data.view.frame = "roadmap"
   // (`regrip view --frame roadmap`) also the roadmap, with "all" also the robot.
   const robot = buildRobot(data);
   if (robot) scene.add(robot.group);
+  // A plan moves the robot's links and the object (plan_layer.js); the panel's
+  // segment and holding rows follow the clock.
+  if (data.plan && !robot) throw new Error('plan: the data has no robot to move');
+  const showPlanState = (state) => {
+    const set = (key, text) => {
+      const td = doc.querySelector(`td[data-key="${key}"]`);
+      if (td) td.textContent = text;
+    };
+    set('segment', state.segments.length ? state.segments.map((g) => `${g.label} (${g.arm})`).join(' + ') : '–');
+    set('holding', holdersText(state.holding));
+  };
+  const plan = buildPlan(data, robot?.links ?? [], movable, showPlanState);
+  if (plan) bounds.union(plan.bounds);
   const frame = data.view?.frame ?? 'scene';
   if ((frame === 'roadmap' || frame === 'all') && roadmap?.bounds) bounds.union(roadmap.bounds);
   if (frame === 'all' && robot) bounds.union(robot.bounds);
@@ -188,12 +201,19 @@ function start(doc, win) {
       speed: doc.getElementById('speed'),
       clock: doc.getElementById('clock'),
       markers: doc.getElementById('markers'),
+      bands: doc.getElementById('bands'),
     },
     invalidate,
   );
 
-  if (robot?.track) timeline.addTrack(robot.track);
-  if (path) {
+  if (robot?.track && !plan) timeline.addTrack(robot.track);
+  if (plan) {
+    if (movable) movable.visible = true;
+    timeline.addTrack(plan.track);
+    // After the track, so the marks and bands are placed on the plan's duration.
+    for (const g of plan.segments) timeline.addBand(g.t0, g.t1, g.label, SEGMENT_COLORS[g.label] ?? '#cccccc', `${g.label} (${g.arm}): ${g.t0.toFixed(2)}–${g.t1.toFixed(2)} s`);
+    for (const w of plan.switches) timeline.addMarker(w.t, `grasp switch at ${w.t.toFixed(2)} s: ${w.arm} takes ${w.grasp}`);
+  } else if (path) {
     movable.visible = true;
     timeline.addTrack(path.track);
   } else if (movable && data.problem) {
@@ -202,14 +222,14 @@ function start(doc, win) {
   // #at=<seconds>|start|goal: pause there. Without a path the object stands at the
   // start or the goal. Read at load and whenever the hash changes.
   const goTo = (at) => {
-    if (!path && movable && data.problem) applyPose(movable, at === 'goal' ? data.problem.goal : data.problem.start);
+    if (!path && !plan && movable && data.problem) applyPose(movable, at === 'goal' ? data.problem.goal : data.problem.start);
     timeline.pause();
     timeline.setTime(at === 'goal' ? timeline.duration : at === 'start' ? 0 : Number(at));
     invalidate();
   };
   const initialAt = parseHash(win.location.hash).at;
   if (initialAt !== undefined) goTo(initialAt);
-  else if (path) timeline.play();
+  else if (path || plan) timeline.play();
   else goTo('start');
   win.addEventListener('hashchange', () => {
     const at = parseHash(win.location.hash).at;
@@ -218,7 +238,20 @@ function start(doc, win) {
 
   const rows = [['scene', data.scene?.name ?? '–']];
   rows.push(['problem', data.problem ? data.problem.name : 'none']);
-  if (data.path) {
+  if (data.plan) {
+    const p = data.plan;
+    const sm = p.summary ?? {};
+    const secs = (x) => `${fmt(x, 2)} s`;
+    rows.push(['plan', `${p.point_count} points, ${secs(p.duration)}`]);
+    rows.push(['plan status', sm.status ?? '–']);
+    rows.push(['stage times', `puzzle ${secs(sm.puzzle_plan_s)} · grasps ${secs(sm.grasp_selection_s)} · extraction ${secs(sm.plan_extraction_s)}`]);
+    rows.push(['grasp switches', String(sm.grasp_switches)]);
+    rows.push(['object paths tried', String(sm.object_paths_tried)]);
+    rows.push(['dead ends', String(sm.dead_ends)]);
+    rows.push(['grasps tested', String(sm.grasps_tested)]);
+    rows.push(['segment', '–']);
+    rows.push(['holding', '–']);
+  } else if (data.path) {
     rows.push(['path length', `${fmt(data.path.length)} (metric)`]);
     rows.push(['waypoints', String(data.path.waypoints.length)]);
     if (data.path.status) rows.push(['path status', data.path.status]);
@@ -235,6 +268,7 @@ function start(doc, win) {
   }
   rows.push(['robot', robot ? `${data.robot.name} (${robot.bodyCount} bodies)` : 'none']);
   fillPanel(doc, data, rows);
+  if (plan) showPlanState(plan.stateAt(timeline.t)); // the rows exist now
   addToggle(doc, 'ghosts', data.problem ? built.ghosts : null, invalidate);
   addToggle(doc, 'roadmap', roadmap?.group, invalidate);
   addToggle(doc, 'path', path?.group, invalidate);
@@ -292,11 +326,17 @@ function start(doc, win) {
       movable?.visible
         ? { p: movable.position.toArray(), q: [movable.quaternion.w, movable.quaternion.x, movable.quaternion.y, movable.quaternion.z] }
         : null,
+    /// Every drawn robot link's pose as placed {name, p, q: [w, x, y, z]} (data.robot.links order).
+    linkPoses: () =>
+      (robot?.links ?? []).map((g) => ({ name: g.name, p: g.position.toArray(), q: [g.quaternion.w, g.quaternion.x, g.quaternion.y, g.quaternion.z] })),
+    /// The plan at the clock: {point, segments, holding}, or null without a plan.
+    planState: () => (plan ? plan.stateAt(timeline.t) : null),
     counts: () => ({
       objects: data.objects.length,
       roadmapPoints: roadmap ? roadmap.group.children[0].geometry.attributes.position.count : 0,
       roadmapEdges: roadmap ? roadmap.group.children[1].geometry.index.count / 2 : 0,
       pathWaypoints: data.path ? data.path.waypoints.length : 0,
+      planPoints: data.plan ? data.plan.times.length : 0,
       robotLinks: robot ? robot.linkCount : 0,
       robotBodies: robot ? robot.bodyCount : 0,
     }),

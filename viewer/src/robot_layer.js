@@ -39,7 +39,7 @@ function linkGroup(link, geometryOf, material) {
   return g;
 }
 
-/// Returns {group, track (null with one state), bodyCount, linkCount, bounds,
+/// Returns {group, links (a group per data.robot.links entry), track (null with one state), bodyCount, linkCount, bounds,
 /// gripperAt(arm) -> Group | null} or null when the data has no robot.
 export function buildRobot(data) {
   const robot = data.robot;
@@ -86,5 +86,5 @@ export function buildRobot(data) {
     }
     return g;
   };
-  return { group, track, bodyCount, linkCount: links.length, bounds, gripperAt, gripperMaterial };
+  return { group, links, track, bodyCount, linkCount: links.length, bounds, gripperAt, gripperMaterial };
 }

@@ -1,13 +1,15 @@
 // The timeline: one clock (seconds) that every animated layer follows. A layer
 // adds a track {duration, update(t)}; the timeline's duration is the longest
 // track's. Markers (e.g. the grasp switches of a manipulation plan) are ticks above
-// the slider. Play/pause, the slider and the speed menu are the page's controls.
+// the slider; bands (the labelled segments of a plan) lie under it. Play/pause, the
+// slider and the speed menu are the page's controls.
 export class Timeline {
   constructor(ui, onChange) {
-    this.ui = ui; // {root, play, slider, speed, clock, markers}
+    this.ui = ui; // {root, play, slider, speed, clock, markers, bands}
     this.onChange = onChange;
     this.tracks = [];
     this.markers = [];
+    this.bands = [];
     this.t = 0;
     this.playing = false;
     this.speed = 1;
@@ -41,6 +43,22 @@ export class Timeline {
     el.style.left = `${d > 0 ? (100 * t) / d : 0}%`;
     this.ui.markers.appendChild(el);
     this.markers.push({ t, label, el });
+  }
+
+  /// A band under the slider from t0 to t1 [s], coloured, with its label inside
+  /// (shown when it fits) and as tooltip.
+  addBand(t0, t1, label, color, title = label) {
+    const d = this.duration;
+    const el = document.createElement('div');
+    el.className = 'band';
+    el.title = title;
+    el.textContent = label;
+    el.style.left = `${d > 0 ? (100 * t0) / d : 0}%`;
+    el.style.width = `${d > 0 ? (100 * Math.max(0, t1 - t0)) / d : 0}%`;
+    el.style.background = color;
+    this.ui.bands.classList.remove('hidden');
+    this.ui.bands.appendChild(el);
+    this.bands.push({ t0, t1, label, el });
   }
 
   setTime(t) {

@@ -300,6 +300,122 @@ json robotJson(const grasps::PuzzleRobot& pr, const Eigen::VectorXd& q, MeshTabl
           {"states", json::array({{{"t", 0}, {"q", values}, {"poses", poses}}})}};
 }
 
+/// A plan's numbers: 6 decimals (1 µm, 1e-6 of a quaternion entry), printed short:
+/// the decimal is parsed back, so nlohmann writes at most 6 decimals.
+double sixDecimals(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6f", x);
+  const double r = std::strtod(buf, nullptr);
+  return r == 0 ? 0.0 : r;  // no "-0.0"
+}
+
+std::vector<double> poseArray(const Configuration& X) {
+  return {sixDecimals(X.p.x()), sixDecimals(X.p.y()), sixDecimals(X.p.z()), sixDecimals(X.q.w()),
+          sixDecimals(X.q.x()), sixDecimals(X.q.y()), sixDecimals(X.q.z())};
+}
+
+/// The whole plan as the page plays it (docs/viewer.md, "plan"): per point its time,
+/// the object pose and every body-carrying link's pose by FK (robot::updateKinematics
+/// at the point's positions: the page only places bodies), each pose written as 0
+/// when it equals the previous point's (the arm that waits, the base, the torso: a
+/// plan of thousands of points stays a few MB); runs of equal holders; segments; the
+/// grasp switches (a point where the holders gain an arm, the first grasp included).
+json planJson(const plan::Plan& pl, const std::filesystem::path& file, const grasps::PuzzleRobot& pr) {
+  const robot::RobotModel& model = *pr.model;
+  if (pl.robot != model.name())
+    throw InputError(file.string(), "robot",
+                     "the plan is for robot '" + pl.robot + "', the puzzle's robot is '" + model.name() + "'");
+  if (pl.joint_names != plan::jointNames(model))
+    throw InputError(file.string(), "joint_names", "are not the joints of robot '" + model.name() + "' in its order");
+  if (pl.points.empty()) throw InputError(file.string(), "points", "the plan has no points");
+  std::vector<int> links;  // the links robotJson draws, in its order
+  for (int l = 0; l < int(model.links().size()); ++l)
+    if (model.links()[l].hasCollision()) links.push_back(l);
+
+  robot::Workspace ws(model);
+  std::vector<std::vector<double>> previous(links.size());
+  std::vector<double> previous_object;
+  json times = json::array(), object = json::array(), poses = json::array();
+  for (const auto& point : pl.points) {
+    ws.q = point.positions;
+    robot::updateKinematics(model, pr.X_WR, ws);
+    json row = json::array();
+    for (std::size_t k = 0; k < links.size(); ++k) {
+      auto X = poseArray(ws.X_WL[std::size_t(links[k])].configuration());
+      if (!poses.empty() && X == previous[k]) {
+        row.push_back(0);
+      } else {
+        row.push_back(X);
+        previous[k] = std::move(X);
+      }
+    }
+    poses.push_back(std::move(row));
+    auto O = poseArray(point.object);
+    if (!object.empty() && O == previous_object) {
+      object.push_back(0);
+    } else {
+      object.push_back(O);
+      previous_object = std::move(O);
+    }
+    times.push_back(sixDecimals(point.time_from_start));
+  }
+
+  auto holdsJson = [](const std::vector<plan::Hold>& hs) {
+    json a = json::array();
+    for (const auto& h : hs) a.push_back({{"arm", h.arm}, {"grasp", h.grasp}});
+    return a;
+  };
+  json holding = json::array(), switches = json::array();
+  for (int i = 0; i < int(pl.points.size()); ++i) {
+    const auto& now = pl.points[std::size_t(i)].holding;
+    const std::vector<plan::Hold> none;
+    const auto& before = i > 0 ? pl.points[std::size_t(i - 1)].holding : none;
+    if (i > 0 && now == before) {
+      holding.back()["last"] = i;
+    } else {
+      holding.push_back({{"first", i}, {"last", i}, {"holding", holdsJson(now)}});
+    }
+    for (const auto& h : now) {
+      bool held = false;
+      for (const auto& b : before) held = held || b.arm == h.arm;
+      if (!held)
+        switches.push_back({{"point", i},
+                            {"t", sixDecimals(pl.points[std::size_t(i)].time_from_start)},
+                            {"arm", h.arm},
+                            {"grasp", h.grasp}});
+    }
+  }
+  json segments = json::array();
+  for (const auto& s : pl.segments)
+    segments.push_back({{"label", plan::toString(s.label)},
+                        {"arm", s.arm},
+                        {"first", s.first},
+                        {"last", s.last},
+                        {"t0", sixDecimals(pl.points[std::size_t(s.first)].time_from_start)},
+                        {"t1", sixDecimals(pl.points[std::size_t(s.last)].time_from_start)}});
+  const auto& sm = pl.summary;
+  return {{"source", file.string()},
+          {"problem", pl.problem},
+          {"robot", pl.robot},
+          {"point_count", pl.points.size()},
+          {"duration", sixDecimals(pl.points.back().time_from_start)},
+          {"times", times},
+          {"object", object},
+          {"poses", poses},
+          {"holding", holding},
+          {"segments", segments},
+          {"switches", switches},
+          {"summary",
+           {{"status", sm.status},
+            {"puzzle_plan_s", sixDigits(sm.puzzle_plan_s)},
+            {"grasp_selection_s", sixDigits(sm.grasp_selection_s)},
+            {"plan_extraction_s", sixDigits(sm.plan_extraction_s)},
+            {"grasp_switches", sm.grasp_switches},
+            {"object_paths_tried", sm.object_paths_tried},
+            {"dead_ends", sm.dead_ends},
+            {"grasps_tested", sm.grasps_tested}}}};
+}
+
 json pathJson(const ObjectPath& path, const Metric& metric) {
   json waypoints = json::array();
   std::vector<double> times;
@@ -419,10 +535,15 @@ json buildViewData(const ViewInputs& in) {
             {"path", in.path ? pathJson(*in.path, metric) : json(nullptr)},
             {"robot", nullptr},
             {"view", {{"frame", in.frame}}},
-            // Reserved for the manipulation layer (docs/viewer.md).
             {"plan", nullptr}};
+  if (in.plan && !(in.robot && in.show_robot))
+    throw InputError(in.plan_file.string(), "", "a plan needs the puzzle's robot (robot.yaml, no --no-robot)");
   if (in.robot && in.show_robot) {
-    const Eigen::VectorXd q = in.joints.size() > 0 ? in.joints : in.robot->model->defaultVariables();
+    Eigen::VectorXd q = in.joints.size() > 0 ? in.joints : in.robot->model->defaultVariables();
+    if (in.plan) {
+      data["plan"] = planJson(*in.plan, in.plan_file, *in.robot);
+      q = in.plan->points.front().positions;  // the robot's one state: the plan's start
+    }
     data["robot"] = robotJson(*in.robot, q, meshes);
     data["meshes"] = meshes.table();  // now with the robot's bodies
   }

@@ -12,6 +12,7 @@
 #include "regrip/core/configuration.hpp"
 #include "regrip/core/metric.hpp"
 #include "regrip/grasps/setup.hpp"
+#include "regrip/plan/plan.hpp"
 #include "regrip/scene/scene.hpp"
 
 namespace regrip::app::viewer {
@@ -50,6 +51,11 @@ struct ViewInputs {
   std::optional<std::string> problem;          ///< problem name
   std::optional<std::filesystem::path> store;  ///< roadmap store
   std::optional<ObjectPath> path;
+  /// A whole two-arm plan (`regrip view --plan`, docs/viewer.md "plan"): needs the
+  /// robot (`robot`, `show_robot`); its link poses are computed here by FK at every
+  /// point. `plan_file` names the file in errors and in the data.
+  std::optional<plan::Plan> plan;
+  std::filesystem::path plan_file;
   /// The puzzle's robot (robot.yaml): names the arms and grasps of the store's
   /// zones; its bodies are drawn when `show_robot`.
   std::optional<grasps::PuzzleRobot> robot;
@@ -66,7 +72,8 @@ struct ViewInputs {
 
 /// Builds the page data. @throws InputError for an unknown problem, a store that
 /// is missing, not a store, or built for another scene, zones that do not fit the
-/// robot's arms or grasp set, or a `zone` that names no arm / grasp.
+/// robot's arms or grasp set, or a `zone` that names no arm / grasp; a plan for another
+/// robot or joint list than the puzzle's (named by `plan_file`).
 nlohmann::json buildViewData(const ViewInputs& in);
 
 }  // namespace regrip::app::viewer
