@@ -43,7 +43,7 @@ if(REGRIP_BUILD_TESTS)
   add_test(NAME viewer.fixtures
            COMMAND ${CMAKE_COMMAND} -E env ${viewer_test_env} ${REGRIP_NODE} ${CMAKE_SOURCE_DIR}/test/viewer/make_fixtures.mjs)
   set_tests_properties(viewer.fixtures PROPERTIES FIXTURES_SETUP viewer_pages TIMEOUT 300)
-  foreach(t browser cli robot)
+  foreach(t browser cli robot plan)
     add_test(NAME viewer.${t}
              COMMAND ${CMAKE_COMMAND} -E env ${viewer_test_env} ${REGRIP_NODE} --test
                      ${CMAKE_SOURCE_DIR}/test/viewer/${t}.test.mjs)

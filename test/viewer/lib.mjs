@@ -197,3 +197,47 @@ export function decodePng(file) {
   }
   return { width, height, rgba: out };
 }
+
+/// The data a page embeds (the JSON of <script id="regrip-data">).
+export function pageData(file) {
+  const html = readFileSync(file, 'utf8');
+  const m = html.match(/<script id="regrip-data" type="application\/json">([\s\S]*?)<\/script>/);
+  if (!m) throw new Error(`${file}: no embedded data`);
+  return JSON.parse(m[1]);
+}
+
+// Rigid poses {p: [x, y, z], q: [w, x, y, z]}, composed as regrip does (X_AC = X_AB · X_BC).
+function quatMul(a, b) {
+  return [
+    a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+    a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+    a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+    a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
+  ];
+}
+function rotate(q, v) {
+  const r = quatMul(quatMul(q, [0, ...v]), [q[0], -q[1], -q[2], -q[3]]);
+  return [r[1], r[2], r[3]];
+}
+export function poseMul(a, b) {
+  const n = Math.hypot(...a.q);
+  const qa = a.q.map((x) => x / n);
+  const rb = rotate(qa, b.p);
+  const q = quatMul(qa, b.q);
+  const m = Math.hypot(...q);
+  return { p: [a.p[0] + rb[0], a.p[1] + rb[1], a.p[2] + rb[2]], q: q.map((x) => x / m) };
+}
+export function poseInv(a) {
+  const n = Math.hypot(...a.q);
+  const qi = [a.q[0] / n, -a.q[1] / n, -a.q[2] / n, -a.q[3] / n];
+  const p = rotate(qi, a.p);
+  return { p: [-p[0], -p[1], -p[2]], q: qi };
+}
+/// Largest difference of a position coordinate [m] and of a quaternion entry (q and
+/// -q are the same rotation) between two poses.
+export function poseDistance(a, b) {
+  const dp = Math.max(...a.p.map((x, k) => Math.abs(x - b.p[k])));
+  const sign = a.q.reduce((s, x, k) => s + x * b.q[k], 0) < 0 ? -1 : 1;
+  const dq = Math.max(...a.q.map((x, k) => Math.abs(x - sign * b.q[k])));
+  return { dp, dq };
+}

@@ -1,12 +1,12 @@
 // CTest fixture of the viewer tests (viewer.fixtures): a real roadmap store grown
 // from the bundled operator queries, with its grasp zones (`regrip zones build`),
-// the object path `regrip plan object --json` finds for `change` on it, and the
-// pages `regrip view` writes from them, in $REGRIP_VIEWER_FIXTURES; fixtures.json
-// lists them for the tests.
+// the object path `regrip plan object --json` finds for `change` on it, a small
+// hand-made two-arm plan (no planner: section 5 below), and the pages `regrip view`
+// writes from them, in $REGRIP_VIEWER_FIXTURES; fixtures.json lists them for the tests.
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { env, regripOk, requireEnv } from './lib.mjs';
+import { env, pageData, poseInv, poseMul, regripOk, requireEnv } from './lib.mjs';
 
 requireEnv();
 const out = env.fixtures;
@@ -45,5 +45,96 @@ for (const problem of ['change', 'flip', 'dhook', 'change_obstacle']) {
 const noRobot = join(out, 'change_no_robot.html');
 regripOk(['view', '--store', store, '--path', pathFile, '--no-robot', '-o', noRobot]);
 pages.push({ name: 'change_no_robot', html: noRobot, problem: 'change', store, path: pathFile });
-writeFileSync(join(out, 'fixtures.json'), JSON.stringify({ pages, animated: 'change_full', path_source: pathSource }, null, 2));
+
+// 5. A two-arm plan for `change`, made by hand (regrip-plan/1, docs/formats.md): the
+//    left arm moves from home and takes the ring, carries it, the right arm comes,
+//    both hold (the hand-off), the left lets go and retreats, the right carries it on.
+//    The object pose while an arm holds is that arm's tool pose · grasp⁻¹, the tool
+//    pose from `regrip view --joints` pages (FK in C++), the grasp pose from the
+//    store's grasp set; the right arm keeps the object where the left left it (its
+//    grasp id is a label: the plan is well formed, not valid for `plan validate`).
+const home = pageData(join(out, 'change.html'));
+const robot = home.robot;
+const armOf = (name) => robot.arms.find((a) => a.name === name);
+const fingerOf = (arm) => robot.joint_names.indexOf(`${arm[0]}_gripper_l_finger_joint`);
+const toolPose = (q) => {
+  const page = join(out, 'plan_tool.html');
+  regripOk(['view', '--problem', 'change', ...robot.joint_names.map((n, k) => `--joints=${n}=${q[k]}`), '-o', page]);
+  const d = pageData(page);
+  rmSync(page);
+  return Object.fromEntries(d.robot.arms.map((a) => [a.name, a.tool_pose]));
+};
+const q0 = robot.states[0].q.slice();
+const withArm = (q, arm, values, finger) => {
+  const r = q.slice();
+  armOf(arm).variables.forEach((v, k) => (r[v] = values[k]));
+  if (finger !== undefined) r[fingerOf(arm)] = finger;
+  return r;
+};
+const zones = pageData(full).roadmap.zones;
+const graspIds = (arm) => zones.arms.find((a) => a.name === arm).grasp_ids;
+const gL = graspIds('left')[0];
+const gR = graspIds('right')[graspIds('right').length - 1];
+const graspPose = (id) => zones.grasps.find((g) => g.id === id).pose;
+const sceneLine = regripOk(['scene', 'check']).stdout.match(/scene '([^']+)', geometry hash ([0-9a-f]+)/);
+const qL1 = withArm(q0, 'left', [0.6, 0.1, 0, -1.2, 0, -0.8, 0], 0.04);
+const qL2 = withArm(qL1, 'left', [0.3, 0.3, 0.2, -1.0, 0.3, -0.6, 0.4], 0.0);
+const qR1 = withArm(qL2, 'right', [-0.5, 0.2, 0, -1.1, 0, -0.7, 0], 0.04);
+const qR1c = withArm(qR1, 'right', [-0.5, 0.2, 0, -1.1, 0, -0.7, 0], 0.0);
+const qL3 = withArm(qR1c, 'left', [1.0, -0.2, 0, -0.8, 0, -0.5, 0], 0.03);
+const qR2 = withArm(qL3, 'right', [-0.9, 0.0, -0.2, -0.9, -0.3, -0.5, -0.4]);
+const O1 = poseMul(toolPose(qL1).left, poseInv(graspPose(gL)));
+const O2 = poseMul(toolPose(qL2).left, poseInv(graspPose(gL)));
+const O3 = poseMul(poseMul(toolPose(qR2).right, poseInv(toolPose(qR1c).right)), O2); // carried rigidly by the right
+const L = [{ arm: 'left', grasp: gL }];
+const R = [{ arm: 'right', grasp: gR }];
+const point = (positions, t, object, holding) => ({ positions, time_from_start: t, object, holding });
+const planPoints = [
+  point(q0.map((x, k) => (k === fingerOf('left') ? 0.04 : x)), 0, O1, []),
+  point(qL1, 1.0, O1, []),
+  point(withArm(qL1, 'left', [0.6, 0.1, 0, -1.2, 0, -0.8, 0], 0.0), 1.3, O1, L), // 2: the left closes: switch
+  point(qL2, 2.3, O2, L),
+  point(qR1, 3.3, O2, L),
+  point(qR1c, 3.6, O2, [...L, ...R]), // 5: both hold: switch (right)
+  point(withArm(qR1c, 'left', [0.3, 0.3, 0.2, -1.0, 0.3, -0.6, 0.4], 0.03), 3.9, O2, R), // the left lets go
+  point(qL3, 4.9, O2, R),
+  point(qR2, 5.9, O3, R),
+];
+const planFile = join(out, 'change_plan.json');
+const planJson = {
+  format: 'regrip-plan/1',
+  problem: 'change',
+  puzzle: { scene: sceneLine[1], geometry_hash: sceneLine[2] },
+  robot: robot.name,
+  joint_names: robot.joint_names,
+  points: planPoints,
+  segments: [
+    { label: 'transit', arm: 'left', first: 0, last: 1 },
+    { label: 'grasp', arm: 'left', first: 1, last: 2 },
+    { label: 'transfer', arm: 'left', first: 2, last: 3 },
+    { label: 'approach', arm: 'right', first: 3, last: 4 },
+    { label: 'handoff', arm: 'right', first: 4, last: 6 },
+    { label: 'retreat', arm: 'left', first: 6, last: 7 },
+    { label: 'transfer', arm: 'right', first: 7, last: 8 },
+  ],
+  summary: {
+    status: 'solved',
+    puzzle_plan_s: 0.0123,
+    grasp_selection_s: 0.0456,
+    plan_extraction_s: 0.789,
+    grasp_switches: 2,
+    object_paths_tried: 3,
+    dead_ends: 4,
+    grasps_tested: 17,
+  },
+};
+writeFileSync(planFile, JSON.stringify(planJson, null, 1));
+const planPage = join(out, 'change_plan.html');
+regripOk(['view', '--plan', planFile, '-o', planPage]);
+pages.push({ name: 'change_plan', html: planPage, problem: 'change', plan: planFile });
+
+writeFileSync(
+  join(out, 'fixtures.json'),
+  JSON.stringify({ pages, animated: 'change_full', plan: 'change_plan', path_source: pathSource }, null, 2),
+);
 console.log(`viewer fixtures in ${out}: ${pages.length} pages, path from ${pathSource}`);
