@@ -1,5 +1,6 @@
 // regrip view: a self-contained HTML page of the scene, a roadmap and an object
-// path (src/app/viewer/, viewer/, docs/viewer.md), and screenshots of it.
+// path or a whole two-arm plan (src/app/viewer/, viewer/, docs/viewer.md), and
+// screenshots of it.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -77,6 +78,8 @@ void view(const ViewOptions& o) {
     in.robot = grasps::loadPuzzleRobot(in.puzzle);
     in.show_robot = !o.no_robot;
   }
+  if (!o.joints.empty() && in.plan)
+    throw InputError("", "--joints", "not with --plan (the plan gives the joints at every point)");
   if (!o.joints.empty()) {
     if (!in.robot || !in.show_robot)
       throw InputError("", "--joints", "needs the robot (the puzzle's robot.yaml, no --no-robot)");

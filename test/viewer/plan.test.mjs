@@ -207,6 +207,7 @@ test('a bad --plan is one line naming the file and the field, exit 2, and no pag
   expectInputError(['view', '--plan', page.plan, '--no-robot', '-o', out], /change_plan\.json/, /robot/);
   expectInputError(['view', '--plan', page.plan, '--problem', 'flip', '-o', out], /field 'problem'/, /flip/);
   expectInputError(['view', '--plan', page.plan, '--path', page.plan, '-o', out], /--plan/);
+  expectInputError(['view', '--plan', page.plan, '--joints', 'left=0,0,0,0,0,0,0', '-o', out], /--joints/, /--plan/);
   assert.equal(existsSync(out), false);
 });
 

@@ -1,7 +1,8 @@
 #pragma once
 // The data of the viewer page, format regrip-view/1 (docs/viewer.md): the scene's
 // meshes (the collision checker's own), the problem's start and goal, the roadmap
-// from a store and an object path from `regrip plan object --json`, as one JSON
+// from a store, an object path from `regrip plan object --json` or a whole plan
+// (regrip-plan/1, with every robot link's pose by FK at each point), as one JSON
 // object the page reads.
 #include <filesystem>
 #include <nlohmann/json.hpp>
