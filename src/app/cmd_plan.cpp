@@ -19,8 +19,6 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
-}
-
 namespace {
 
 struct PlanObjectOptions {
