@@ -19,6 +19,7 @@ void addPlanCommands(CLI::App& app);     // cmd_plan.cpp: plan object
 void addPlanValidateCommand(CLI::App& plan);  // cmd_plan_validate.cpp: plan validate
 void addRobotCommands(CLI::App& app);    // cmd_robot.cpp: grasps check, zones build | info
 void addRobotBenchCommands(CLI::App& bench);  // cmd_robot.cpp: bench ik (and other robot kernels)
-void addViewCommands(CLI::App& app);     // cmd_view.cpp: view
+void addViewCommands(CLI::App& app);
+void addSolveCommands(CLI::App& app);    // cmd_solve.cpp: solve (paper III-D)     // cmd_view.cpp: view
 
 }  // namespace regrip::app

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   regrip::app::addSceneCommands(app);
   regrip::app::addRoadmapCommands(app);
   regrip::app::addPlanCommands(app);
+  regrip::app::addSolveCommands(app);
   regrip::app::addRobotCommands(app);
   regrip::app::addViewCommands(app);
   regrip::app::addBenchCommands(app);

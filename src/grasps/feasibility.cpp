@@ -27,6 +27,8 @@ const char* toString(Stop s) {
       return "collision";
     case Stop::kIkJump:
       return "IK jump";
+    case Stop::kOutOfReach:
+      return "out of reach";
   }
   return "?";
 }
@@ -50,6 +52,11 @@ GraspChecker::GraspChecker(std::shared_ptr<const robot::RobotModel> model, const
     for (std::size_t g = 0; g < f.size(); ++g) f[g] = grasps_.grasps[g].forArm(arm.name);
     for_arm_.push_back(std::move(f));
   }
+}
+
+bool GraspChecker::withinReach(int arm, const Configuration& X_BT) const {
+  const auto& chain = model_->arm(arm).chain;
+  return (X_BT.p - chain.shoulder()).norm() <= chain.reach();
 }
 
 bool GraspChecker::graspForArm(int arm, int grasp) const { return for_arm_.at(arm).at(grasp) != 0; }
@@ -78,6 +85,12 @@ PoseFeasibility checkAtPose(const GraspChecker& checker, GraspWorkspace& ws, int
   const auto& chain = model.arm(arm).chain;
   const Configuration target = checker.toolTarget(arm, grasp, X_WO);
   PoseFeasibility out;
+  // Most infeasible grasps are simply out of reach: proven here without IK (a
+  // failing cold solve runs its whole attempt budget).
+  if (!checker.withinReach(arm, target)) {
+    out.reason = Stop::kOutOfReach;
+    return out;
+  }
   const robot::HoldingArms holding = applyContext(checker, ws, arm, context);  // the other arms as in the context
   robot::setGripperOpening(model, arm, checker.grasps().grasps[grasp].opening, ws.robot);
   // The first cold solve starts at the arm's home (natural postures first); each
@@ -149,8 +162,13 @@ PathFeasibility followPath(const GraspChecker& checker, GraspWorkspace& ws, int 
       if (!ik.solved()) {
         // Tell a jump from no solution at all with a cold solve (paper III-B: the
         // IK solutions should not jump discontinuously).
-        const auto cold = robot::solveIk(chain, checker.toolTarget(arm, grasp, X_WO), out.q, rng, checker.params().ik);
-        out.stop = cold.solved() ? Stop::kIkJump : Stop::kNoIk;
+        const Configuration target = checker.toolTarget(arm, grasp, X_WO);
+        if (!checker.withinReach(arm, target)) {
+          out.stop = Stop::kOutOfReach;
+        } else {
+          const auto cold = robot::solveIk(chain, target, out.q, rng, checker.params().ik);
+          out.stop = cold.solved() ? Stop::kIkJump : Stop::kNoIk;
+        }
         out.distance = travelled + len * (k - 1) / n;
         return out;
       }

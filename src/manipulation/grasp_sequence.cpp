@@ -67,25 +67,41 @@ void SearchParams::validate() const {
     throw InputError("", "lockstep_chunk", "must be a positive number");
   if (!(min_progress > 0) || !std::isfinite(min_progress))
     throw InputError("", "min_progress", "must be a positive number");
+  if (handoff_backoffs < 0) throw InputError("", "handoff_backoffs", "must be >= 0");
+  if (!(handoff_backoff_step > 0) || !std::isfinite(handoff_backoff_step))
+    throw InputError("", "handoff_backoff_step", "must be a positive number");
 }
 
 namespace {
 
-/// A tested grasp that continues: its check and how far it goes.
+/// A tested grasp that continues: where it was taken, its check and how far it goes.
 struct Option {
   RankedGrasp grasp;
-  int rank = 0;  ///< position in the selection point's ranking (ties go to the better rank)
+  int rank = 0;   ///< position in its point's ranking (ties go to the better rank)
+  int point = 0;  ///< index of the hand-off point it was taken at
+  double y = 0;   ///< that point's path distance
   GraspCheck check;
   FollowResult follow;
 };
 
-/// A moment where a grasp had to be chosen (paper III-D: "the previous moment
-/// where a grasp selection was needed").
-struct Selection {
+/// A point where the object may change hands: y, and the holder there (none at
+/// the start of the path).
+struct HandoffPoint {
   double y = 0;
-  std::optional<ArmOnPath> holder;  ///< the arm handing over; none at the start
-  std::vector<RankedGrasp> ranked;
-  std::size_t tested = 0;       ///< ranked[0, tested) have been evaluated
+  std::optional<ArmOnPath> holder;
+  std::vector<RankedGrasp> ranked;  ///< filled when first needed
+  bool ranked_done = false;
+  std::size_t tested = 0;  ///< ranked[0, tested) have been evaluated
+};
+
+/// A moment where a grasp had to be chosen (paper III-D: "the previous moment
+/// where a grasp selection was needed"): the holder's last feasible state and
+/// the points backed off from it along its track.
+struct Selection {
+  double reach = 0;  ///< the holder's reach: a continuation must go beyond it
+  std::vector<HandoffPoint> points;
+  int phase = 0;            ///< 0: the first m at each point, in order; 1: the rest at each
+  std::size_t cursor = 0;   ///< the next point to evaluate in this phase
   std::vector<Option> options;  ///< continuing options, in the order they are taken
   std::size_t next = 0;         ///< options[0, next) have been taken
 };
@@ -108,58 +124,101 @@ class Search {
   }
 
   SearchResult run() {
-    open(0.0, std::nullopt);
+    openStart();
     while (true) {
       Selection& sel = stack_.back();
       const Option* opt = nextOption(sel);
       if (!opt) {
         // No grasp continues here: a dead end. Back to the previous selection point.
+        const double y = sel.points.front().y;
         ++out_.stats.dead_ends;
-        out_.dead_ends.push_back(sel.y);
-        if (on_dead_end_) on_dead_end_(sel.y);
+        out_.dead_ends.push_back(y);
+        if (on_dead_end_) on_dead_end_(y);
         stack_.pop_back();
         if (int(out_.dead_ends.size()) >= params_.max_dead_ends) return finish(SearchStatus::kDeadEnds);
         if (stack_.empty()) return finish(SearchStatus::kExhausted);
         continue;
       }
       if (opt->follow.reach >= L_ - 1e-12) return finish(SearchStatus::kComplete);
-      // The holder cannot go on past its reach: hand off there, at its last feasible state.
-      open(opt->follow.reach, ArmOnPath{opt->grasp.arm, opt->grasp.grasp, opt->follow.reach, opt->follow.q});
+      // The holder cannot go on past its reach: hand off there, or a little before.
+      openAfter(*opt);
     }
   }
 
  private:
-  void open(double y, std::optional<ArmOnPath> holder) {
+  /// Opens the selection at the start of the path (no holder).
+  void openStart() {
     Selection sel;
-    sel.y = y;
-    sel.holder = holder;
-    if (!holder) {
-      sel.ranked = model_.rank(y, -1);
-    } else {
-      // Every other arm may take over; with two arms, the other one.
-      for (int a = 0; a < model_.armCount(); ++a)
-        if (a != holder->arm) {
-          auto r = model_.rank(y, a);
-          sel.ranked.insert(sel.ranked.end(), r.begin(), r.end());
-        }
-      if (model_.armCount() > 2)
-        std::stable_sort(sel.ranked.begin(), sel.ranked.end(),
-                         [](const RankedGrasp& a, const RankedGrasp& b) { return a.strength > b.strength; });
+    HandoffPoint p;
+    p.y = 0;
+    sel.points.push_back(std::move(p));
+    ++out_.stats.selections;
+    stack_.push_back(std::move(sel));
+  }
+
+  /// Opens the selection after `o`: hand-off at its last feasible state, then at
+  /// points backed off along its track (the holder at its last state is often at
+  /// a joint limit or the edge of its reach, where its retreat is impossible).
+  void openAfter(const Option& o) {
+    Selection sel;
+    sel.reach = o.follow.reach;
+    const Track& t = o.follow.track;
+    auto add = [&](double y, const ArmVector& q) {
+      HandoffPoint p;
+      p.y = y;
+      p.holder = ArmOnPath{o.grasp.arm, o.grasp.grasp, y, q};
+      sel.points.push_back(std::move(p));
+    };
+    add(o.follow.reach, o.follow.q);
+    for (int k = 1; k <= params_.handoff_backoffs; ++k) {
+      const double want = o.follow.reach - k * params_.handoff_backoff_step;
+      if (want <= o.y + params_.min_progress) break;
+      // The last tracked state at or before `want` (the holder's joints are known there).
+      std::size_t i = t.s.size();
+      while (i > 0 && t.s[i - 1] > want) --i;
+      if (i == 0 || t.s[i - 1] <= o.y + params_.min_progress || t.s[i - 1] >= sel.points.back().y) continue;
+      add(t.s[i - 1], t.q[i - 1]);
     }
     ++out_.stats.selections;
     stack_.push_back(std::move(sel));
   }
 
+  std::vector<RankedGrasp> rankAt(const HandoffPoint& p) const {
+    if (!p.holder) return model_.rank(p.y, -1);
+    // Every other arm may take over; with two arms, the other one.
+    std::vector<RankedGrasp> r;
+    for (int a = 0; a < model_.armCount(); ++a)
+      if (a != p.holder->arm) {
+        auto ra = model_.rank(p.y, a);
+        r.insert(r.end(), ra.begin(), ra.end());
+      }
+    if (model_.armCount() > 2)
+      std::stable_sort(r.begin(), r.end(), [](const RankedGrasp& a, const RankedGrasp& b) { return a.strength > b.strength; });
+    return r;
+  }
+
   /// The next option of `sel`, evaluating more candidates when those in hand are
-  /// spent: the first m, then (only if they are spent) all the rest.
+  /// spent: the first m at each hand-off point in turn, then (only if those are
+  /// spent) the rest at each point in turn (paper III-D: "if they fail to continue
+  /// on the trajectory, we inspect other grasps").
   const Option* nextOption(Selection& sel) {
     while (sel.next >= sel.options.size()) {
-      if (sel.tested >= sel.ranked.size()) return nullptr;
-      const std::size_t end = (sel.tested == 0 && params_.m > 0)
-                                  ? std::min<std::size_t>(sel.ranked.size(), std::size_t(params_.m))
-                                  : sel.ranked.size();
-      auto fresh = evaluate(sel, sel.tested, end);
-      sel.tested = end;
+      if (sel.cursor >= sel.points.size()) {
+        if (sel.phase == 1 || params_.m == 0) return nullptr;
+        sel.phase = 1;
+        sel.cursor = 0;
+      }
+      HandoffPoint& p = sel.points[sel.cursor];
+      if (!p.ranked_done) {
+        p.ranked = rankAt(p);
+        p.ranked_done = true;
+      }
+      const std::size_t end = (sel.phase == 0 && params_.m > 0)
+                                  ? std::min<std::size_t>(p.ranked.size(), std::size_t(params_.m))
+                                  : p.ranked.size();
+      auto fresh = evaluate(sel, int(sel.cursor), p.tested, end);
+      p.tested = end;
+      ++sel.cursor;
       // Longest continuation first; equal reaches in rank order.
       std::stable_sort(fresh.begin(), fresh.end(), [](const Option& a, const Option& b) {
         return a.follow.reach != b.follow.reach ? a.follow.reach > b.follow.reach : a.rank < b.rank;
@@ -179,27 +238,32 @@ class Search {
     arena_->execute([&] { tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { f(i); }); });
   }
 
-  std::vector<Option> evaluate(const Selection& sel, std::size_t begin, std::size_t end) {
+  std::vector<Option> evaluate(const Selection& sel, int point, std::size_t begin, std::size_t end) {
+    const HandoffPoint& p = sel.points[point];
     const std::size_t n = end - begin;
     std::vector<Option> cand(n);
-    const ArmOnPath* holder = sel.holder ? &*sel.holder : nullptr;
+    const ArmOnPath* holder = p.holder ? &*p.holder : nullptr;
     forEach(n, [&](std::size_t i) {
       Option& o = cand[i];
-      o.grasp = sel.ranked[begin + i];
+      o.grasp = p.ranked[begin + i];
       o.rank = int(begin + i);
-      o.check = model_.checkGrasp(o.grasp.arm, o.grasp.grasp, sel.y, holder);
+      o.point = point;
+      o.y = p.y;
+      o.check = model_.checkGrasp(o.grasp.arm, o.grasp.grasp, p.y, holder);
     });
     out_.stats.grasps_tested += int(n);
+    for (const Option& o : cand) ++out_.stats.verdicts[std::size_t(o.check.verdict)];
     std::vector<std::size_t> feasible;
     for (std::size_t i = 0; i < n; ++i)
       if (cand[i].check.feasible()) feasible.push_back(i);
     if (params_.evaluation == Evaluation::kLockstep)
-      followLockstep(sel.y, cand, feasible);
+      followLockstep(p.y, cand, feasible);
     else
-      followEach(sel.y, cand, feasible);
+      followEach(p.y, cand, feasible);
+    // A continuation must go beyond the holder's reach: every hold makes progress.
     std::vector<Option> out;
     for (std::size_t i : feasible)
-      if (cand[i].follow.reach > sel.y + params_.min_progress) out.push_back(std::move(cand[i]));
+      if (cand[i].follow.reach > std::max(sel.reach, p.y) + params_.min_progress) out.push_back(std::move(cand[i]));
     return out;
   }
 
@@ -252,19 +316,29 @@ class Search {
 
   SearchResult finish(SearchStatus status) {
     out_.status = status;
-    if (status == SearchStatus::kComplete)
+    if (status == SearchStatus::kComplete) {
       for (const Selection& sel : stack_) {
         const Option& o = sel.options[sel.next - 1];
         Hold h;
         h.arm = o.grasp.arm;
         h.grasp = o.grasp.grasp;
-        h.from = sel.y;
+        h.from = o.y;
         h.to = o.follow.reach;
         h.q_from = o.check.q;
         h.stop = o.follow.stop;
         h.track = o.follow.track;
         out_.holds.push_back(std::move(h));
       }
+      // A hold ends where the next one takes over, which may be before its reach.
+      for (std::size_t i = 0; i + 1 < out_.holds.size(); ++i) {
+        Hold& h = out_.holds[i];
+        h.to = out_.holds[i + 1].from;
+        std::size_t keep = 0;
+        while (keep < h.track.s.size() && h.track.s[keep] <= h.to + 1e-12) ++keep;
+        h.track.s.resize(keep);
+        h.track.q.resize(keep);
+      }
+    }
     return std::move(out_);
   }
 

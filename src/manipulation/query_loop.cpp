@@ -48,6 +48,8 @@ PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& p
     att.search = r.status;
     att.grasps_tested += r.stats.grasps_tested;
     att.dead_ends += r.stats.dead_ends;
+    for (int v = 0; v < kGraspVerdicts; ++v) att.verdicts[v] += r.stats.verdicts[v];
+    att.dead_end_at.insert(att.dead_end_at.end(), r.dead_ends.begin(), r.dead_ends.end());
     if (!r.complete()) {
       why =
           std::string("grasp search: ") + toString(r.status) + " after " + std::to_string(att.dead_ends) + " dead ends";
@@ -69,6 +71,7 @@ PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& p
     ++att.extraction_failures;
     ++att.dead_ends;
     world.bump(path, h.from, +1.0);
+    att.dead_end_at.push_back(h.from);
     world.exclude(h.arm, h.grasp, h.from);
     why = "plan extraction: " + ex.why;
   }

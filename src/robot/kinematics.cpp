@@ -126,4 +126,13 @@ Eigen::Vector3d rotationError(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d&
   return (2.0 * std::atan2(s, sign * e.w()) / s) * v;
 }
 
+double KinematicChain::reach() const {
+  double r = X_tip_.p.norm();
+  for (int i = 0; i < dof_; ++i) {
+    if (i > 0) r += joints_[i].X_prev.p.norm();
+    if (joints_[i].type == ChainJointType::kPrismatic) r += std::max(std::abs(joints_[i].lower), std::abs(joints_[i].upper));
+  }
+  return r;
+}
+
 }  // namespace regrip::robot

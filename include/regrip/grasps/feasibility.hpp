@@ -48,6 +48,7 @@ enum class Stop {
   kNoIk,       ///< no IK solution at the next state
   kCollision,  ///< the robot collides at the next state (see `hit`)
   kIkJump,     ///< an IK solution exists at the next state, but not within the joint-step bound
+  kOutOfReach,  ///< no IK solution, proven cheaply: the tool target is beyond the arm's reach
 };
 const char* toString(Stop s);
 
@@ -67,6 +68,9 @@ class GraspChecker {
   bool graspForArm(int arm, int grasp) const;
   /// The robot's joint vector with every arm at home (grippers closed).
   const Eigen::VectorXd& homeVariables() const { return home_; }
+  /// Whether a tool target (arm base frame) is within the arm's reach bound
+  /// (KinematicChain::reach): false proves there is no IK solution.
+  bool withinReach(int arm, const Configuration& X_BT) const;
   /// The tool target of `grasp` with the object at X_WO, in the arm's base frame.
   Configuration toolTarget(int arm, int grasp, const Configuration& X_WO) const;
 

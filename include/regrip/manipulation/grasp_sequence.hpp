@@ -10,9 +10,11 @@
 //    that point y, the last feasible state, the other arm's grasps are ranked by
 //    suggestion strength s(g, y) (section III-B); the first m are tested for
 //    continuation -- feasible at y while the holder still holds, then followed --
-//    and the longest continuation wins. Only when none of the m continues is the
-//    rest tested ("if they fail to continue on the trajectory, we inspect other
-//    grasps").
+//    and the longest continuation wins. When none of them continues there, the
+//    first m are tried at points a little before y along the holder's track
+//    (handoff_backoffs); only when none of those continues is the rest tested
+//    at each point ("if they fail to continue on the trajectory, we inspect
+//    other grasps"). A continuation must go beyond the holder's reach.
 //  - A dead end (no grasp continues at y) backtracks to the previous selection
 //    point, which takes its next option in order of continuation; a selection
 //    point whose options are all spent is a dead end in turn. Every dead end is
@@ -24,6 +26,7 @@
 // The real model (grasp_layer_model.hpp) answers with IK and collision checks;
 // the tests answer from a script, so the search logic is tested exactly (as
 // MoveIt Task Constructor tests its stages against mock-ups).
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -120,6 +123,12 @@ struct SearchParams {
   /// Worker threads for the candidates of one selection point (1: the calling
   /// thread only; 0: all cores). Results do not depend on it.
   int threads = 1;
+  /// Hand-off points backed off from the holder's last feasible state along its
+  /// track, tried in order after it (paper III-D hands off "at" the point where the
+  /// holder cannot go on; there it often sits at a joint limit or the edge of its
+  /// reach, where it cannot retreat -- a little earlier it can).
+  int handoff_backoffs = 2;
+  double handoff_backoff_step = 0.02;  ///< spacing of those points [metric units]
   /// Lockstep chunk: path distance every live candidate advances per round [metric units].
   double lockstep_chunk = 0.02;
   /// A continuation must reach at least this much beyond the hand-off point to
@@ -139,9 +148,13 @@ struct Hold {
   Track track;
 };
 
+inline constexpr int kGraspVerdicts = 7;  ///< GraspVerdict values
+
 struct SearchStats {
   int selections = 0;     ///< selection points opened (the first grasp included)
   int grasps_tested = 0;  ///< checkGrasp calls
+  /// checkGrasp answers by verdict (index: GraspVerdict): why grasps were refused.
+  std::array<int, kGraspVerdicts> verdicts{};
   int follows = 0;        ///< follow calls (lockstep: one per candidate and round)
   int dead_ends = 0;
   double followed = 0;  ///< path distance followed over all candidates [metric units]

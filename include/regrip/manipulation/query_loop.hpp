@@ -14,6 +14,7 @@
 // vertex costs persisting from run to run" (III-D). The loop sees the world only
 // through QueryWorld, so tests script it (object paths, search models, extraction)
 // and check the loop's decisions exactly; solve.hpp wires the real one.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -78,6 +79,8 @@ struct PathAttempt {
   int dead_ends = 0;                               ///< search dead ends and extraction failures
   int extraction_failures = 0;
   int grasps_tested = 0;
+  std::array<int, kGraspVerdicts> verdicts{};  ///< the grasp checks' answers (index: GraspVerdict)
+  std::vector<double> dead_end_at;             ///< path distance of every dead end [metric units]
   int switches = 0;  ///< of the extracted sequence
   bool solved = false;
   double length = 0;                                    ///< of the path [metric units]

@@ -59,6 +59,14 @@ class KinematicChain {
   const ChainJoint& joint(int i) const { return joints_[i]; }
   /// From the last joint's frame (after its motion) to the tool frame.
   const Frame& tip() const { return X_tip_; }
+  /// The first joint's origin in the chain's base frame (the shoulder): no joint
+  /// motion moves it.
+  Eigen::Vector3d shoulder() const { return dof_ > 0 ? joints_[0].X_prev.p : Eigen::Vector3d::Zero(); }
+  /// An upper bound of |tool origin - shoulder| over all joint values [m]: the
+  /// distances between consecutive joint origins and to the tool (a rotation about
+  /// a joint does not move its origin), plus every prismatic stroke. A tool target
+  /// further away has no IK solution -- proven without running IK.
+  double reach() const;
   const ArmVector& lower() const { return lower_; }  ///< continuous joints: -inf
   const ArmVector& upper() const { return upper_; }  ///< continuous joints: +inf
 

@@ -1,0 +1,73 @@
+#pragma once
+// Plan extraction (paper III-D, "extraction"): arm motions for a complete grasp
+// sequence, and the timed two-arm plan that results (plan/plan.hpp). Run only once
+// the search has found a sequence that reaches the end of the object path.
+//
+// For each hold, in order (docs/architecture.md, "solve"):
+//   transit   the incoming arm opens to its pre-grasp opening and moves, in joint
+//             space (arm_planning: straight if free, else OMPL), to its pre-grasp;
+//             the other arm holds the object (or, for the first grasp, waits at
+//             home with the object at rest at the start);
+//   approach  straight tool line to the grasp (grasps::followToolLine);
+//   grasp / handoff   the gripper closes: from here the arm holds (both, at a
+//             hand-off);
+//   release, retreat  the previous holder opens and leaves along its retreat line;
+//   park      it moves home only when staying would block the transfer;
+//   transfer  the holder follows the object path with the joints the search found.
+// After the last hold the object is released at the goal, the arm retreats and
+// parks. A switch whose transit cannot be planned is reported (the search treats
+// it as a dead end there).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "regrip/arm_planning/arm_motion.hpp"
+#include "regrip/manipulation/grasp_layer_model.hpp"
+#include "regrip/plan/plan.hpp"
+
+namespace regrip::manipulation {
+
+/// Arm motion parameters for transits and parks: a full-robot collision check
+/// costs tens of microseconds, so the check budget is 20,000 (about a second),
+/// not arm_planning's generic default; the wall-time guard only ends runaway work.
+inline arm_planning::ArmMotionParams extractionArmParams() {
+  arm_planning::ArmMotionParams p;
+  p.check_budget = 20000;
+  p.time_budget_s = 10.0;
+  p.simplify_time_s = 0.5;
+  return p;
+}
+
+struct ExtractionParams {
+  arm_planning::ArmMotionParams arm = extractionArmParams();  ///< transit and park motions
+  plan::TimingParams timing;          ///< time stamps from the URDF velocity limits
+  /// Points are inserted so no joint moves more than this between two plan points
+  /// [rad]: well below the validator's jump bound (plan::ValidationParams).
+  double max_joint_step = 0.05;
+  /// @throws InputError naming the field for an invalid value.
+  void validate() const;
+};
+
+/// A switch that extraction could not carry out.
+struct ExtractionFailure {
+  int hold = -1;   ///< index of the hold whose grasp could not be reached
+  int arm = -1, grasp = -1;
+  double s = 0;    ///< path distance of the switch
+  std::string why;
+};
+
+struct [[nodiscard]] Extraction {
+  bool ok = false;
+  /// Points and segments (problem, puzzle, robot, joint names and summary are the caller's).
+  plan::Plan plan;
+  std::optional<ExtractionFailure> failure;
+  int transits_planned = 0;  ///< motions that needed OMPL (not straight)
+  int parks = 0;             ///< releases after which the arm had to move home
+};
+
+/// Extracts the plan for `holds` (a complete sequence on `model`'s path, from
+/// searchGraspSequence). Arm motion planning uses OMPL's global generator: seed it
+/// once per process (roadmap::seedOmpl) for repeatable plans.
+Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& holds, const ExtractionParams& params = {});
+
+}  // namespace regrip::manipulation
