@@ -137,18 +137,21 @@ int solveCommand(const SolveOptions& o) {
 
 void addSolveCommands(CLI::App& app) {
   static SolveOptions o;
-  auto* s = app.add_subcommand("solve", "plan the robot: object path, grasp sequence with hand-offs, arm motions (paper III-D)");
+  auto* s = app.add_subcommand("solve",
+                               "plan the robot: object path, grasp sequence with hand-offs, arm motions (paper III-D)");
   addPuzzleOption(*s, o.puzzle);
   s->add_option("--problem", o.problem, "problem name")->required();
   s->add_option("--store", o.store,
                 "roadmap store with zones (default: one for the puzzle in the user cache, built once)");
   s->add_option("--m", o.m, "grasps tested per selection before any other: a number, or 'all' (paper: 8)")
       ->capture_default_str();
-  s->add_flag("--learn", o.learn, "keep the costs learned in this query (dead-end bumps, success unbumps) in the store");
+  s->add_flag("--learn", o.learn,
+              "keep the costs learned in this query (dead-end bumps, success unbumps) in the store");
   s->add_option("--seed", o.seed, "seed of every random choice (IK restarts, arm planning)")->capture_default_str();
   s->add_option("--time", o.time_s, "time budget of the query [s]")->capture_default_str();
   s->add_option("--max-paths", o.max_paths, "object paths tried before giving up")->capture_default_str();
-  s->add_option("--threads", o.threads, "threads for the candidates of a selection (0: all cores)")->capture_default_str();
+  s->add_option("--threads", o.threads, "threads for the candidates of a selection (0: all cores)")
+      ->capture_default_str();
   s->add_option("--evaluation", o.evaluation, "candidate evaluation: sequential or lockstep")->capture_default_str();
   s->add_flag("--json", o.json, "print one JSON object: status, stage times, counts, every object path tried");
   s->add_option("-o,--out", o.out, "write the plan (JSON, docs/formats.md) to this file");

@@ -224,16 +224,32 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
     ctx.q = b.q();
     const auto retreat = grasps::followToolLine(checker, gws, h.arm, h.grasp, X, armOf(b.q(), h.arm),
                                                 grasps::ToolLine::kRetreat, rng, ctx);
-    if (!retreat.acceptable()) return fail(int(holds.size()) - 1, "retreat at the goal blocked");
-    first = b.last();
-    for (std::size_t k = 1; k < retreat.waypoints.size(); ++k) b.moveTo(withArm(b.q(), h.arm, retreat.waypoints[k]), {});
-    b.segment(SegmentLabel::kRetreat, h.arm, first);
-    const auto park = arm_planning::planArmMotion(robot, h.arm, b.q(), robot.arm(h.arm).home,
-                                                  validAt(X, robot::HoldingArms::none()), params.arm);
-    if (park.solved()) {
+    if (!retreat.acceptable()) {
+      // The straight retreat is blocked (an obstacle beside the goal): the open
+      // gripper leaves by a planned motion home instead; nothing holds any more.
+      const auto away = arm_planning::planArmMotion(robot, h.arm, b.q(), robot.arm(h.arm).home,
+                                                    validAt(X, robot::HoldingArms::none()), params.arm);
+      if (!away.solved())
+        return fail(int(holds.size()) - 1,
+                    std::string("leaving the object at the goal: the retreat line is blocked and ") +
+                        "no arm motion home was found (" + arm_planning::toString(away.status) +
+                        "; retreat: " + grasps::toString(retreat.status) + " " + retreat.hit.str() + ")");
+      if (away.method == arm_planning::ArmMotionMethod::kPlanned) ++out.transits_planned;
       first = b.last();
-      for (std::size_t k = 1; k < park.waypoints.size(); ++k) b.moveTo(park.waypoints[k], {});
+      for (std::size_t k = 1; k < away.waypoints.size(); ++k) b.moveTo(away.waypoints[k], {});
       b.segment(SegmentLabel::kPark, h.arm, first);
+    } else {
+      first = b.last();
+      for (std::size_t k = 1; k < retreat.waypoints.size(); ++k)
+        b.moveTo(withArm(b.q(), h.arm, retreat.waypoints[k]), {});
+      b.segment(SegmentLabel::kRetreat, h.arm, first);
+      const auto park = arm_planning::planArmMotion(robot, h.arm, b.q(), robot.arm(h.arm).home,
+                                                    validAt(X, robot::HoldingArms::none()), params.arm);
+      if (park.solved()) {
+        first = b.last();
+        for (std::size_t k = 1; k < park.waypoints.size(); ++k) b.moveTo(park.waypoints[k], {});
+        b.segment(SegmentLabel::kPark, h.arm, first);
+      }
     }
   }
 

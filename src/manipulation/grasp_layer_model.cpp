@@ -29,12 +29,18 @@ GraspVerdict verdictOf(grasps::Stop s) {
 
 FollowStop stopOf(grasps::Stop s) {
   switch (s) {
-    case grasps::Stop::kEndOfPath: return FollowStop::kEndOfPath;
-    case grasps::Stop::kLimit: return FollowStop::kLimit;
-    case grasps::Stop::kNoIk: return FollowStop::kNoIk;
-    case grasps::Stop::kCollision: return FollowStop::kCollision;
-    case grasps::Stop::kIkJump: return FollowStop::kIkJump;
-    case grasps::Stop::kOutOfReach: return FollowStop::kNoIk;
+    case grasps::Stop::kEndOfPath:
+      return FollowStop::kEndOfPath;
+    case grasps::Stop::kLimit:
+      return FollowStop::kLimit;
+    case grasps::Stop::kNoIk:
+      return FollowStop::kNoIk;
+    case grasps::Stop::kCollision:
+      return FollowStop::kCollision;
+    case grasps::Stop::kIkJump:
+      return FollowStop::kIkJump;
+    case grasps::Stop::kOutOfReach:
+      return FollowStop::kNoIk;
   }
   return FollowStop::kNoIk;
 }
@@ -125,7 +131,8 @@ GraspCheck GraspLayerModel::checkGrasp(int arm, int grasp, double s, const ArmOn
     out.detail = at.hit.free ? "" : at.hit.str();
     return out;
   }
-  const auto approach = grasps::followToolLine(checker_, ws, arm, grasp, X_WO, at.q, grasps::ToolLine::kApproach, rng, ctx);
+  const auto approach =
+      grasps::followToolLine(checker_, ws, arm, grasp, X_WO, at.q, grasps::ToolLine::kApproach, rng, ctx);
   if (!approach.acceptable()) {
     out.verdict = GraspVerdict::kApproachBlocked;
     out.detail = approach.hit.free ? grasps::toString(approach.status) : approach.hit.str();
@@ -156,8 +163,8 @@ FollowResult GraspLayerModel::follow(const ArmOnPath& from, double until) const 
   grasps::RobotContext ctx;
   ctx.q = robotWith(nullptr);  // the other arm parked at home (docs/architecture.md, "solve")
   grasps::FollowedStates states;
-  const auto f = grasps::followPath(checker_, ws, from.arm, from.grasp, path_, from.s, from.q, rng, until - from.s, ctx,
-                                    &states);
+  const auto f =
+      grasps::followPath(checker_, ws, from.arm, from.grasp, path_, from.s, from.q, rng, until - from.s, ctx, &states);
   FollowResult out;
   out.reach = std::min(length_, from.s + f.distance);
   out.stop = stopOf(f.stop);
@@ -165,6 +172,16 @@ FollowResult GraspLayerModel::follow(const ArmOnPath& from, double until) const 
   out.track.s = std::move(states.s);
   out.track.q = std::move(states.q);
   return out;
+}
+
+bool GraspLayerModel::canLetGo(const ArmOnPath& at_end) const {
+  grasps::GraspWorkspace& ws = workspace();
+  Rng rng(seedFor(at_end.arm, at_end.grasp, at_end.s, 3));
+  grasps::RobotContext ctx;
+  ctx.q = robotWith(nullptr);
+  return grasps::followToolLine(checker_, ws, at_end.arm, at_end.grasp, at(at_end.s), at_end.q,
+                                grasps::ToolLine::kRetreat, rng, ctx)
+      .acceptable();
 }
 
 }  // namespace regrip::manipulation

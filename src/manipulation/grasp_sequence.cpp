@@ -100,8 +100,8 @@ struct HandoffPoint {
 struct Selection {
   double reach = 0;  ///< the holder's reach: a continuation must go beyond it
   std::vector<HandoffPoint> points;
-  int phase = 0;            ///< 0: the first m at each point, in order; 1: the rest at each
-  std::size_t cursor = 0;   ///< the next point to evaluate in this phase
+  int phase = 0;                ///< 0: the first m at each point, in order; 1: the rest at each
+  std::size_t cursor = 0;       ///< the next point to evaluate in this phase
   std::vector<Option> options;  ///< continuing options, in the order they are taken
   std::size_t next = 0;         ///< options[0, next) have been taken
 };
@@ -175,7 +175,7 @@ class Search {
       if (want <= o.y + params_.min_progress) break;
       // The last tracked state at or before `want` (the holder's joints are known there).
       std::size_t i = t.s.size();
-      while (i > 0 && t.s[i - 1] > want) --i;
+      while (i > 0 && t.s[i - 1] > want + 1e-9) --i;
       if (i == 0 || t.s[i - 1] <= o.y + params_.min_progress || t.s[i - 1] >= sel.points.back().y) continue;
       add(t.s[i - 1], t.q[i - 1]);
     }
@@ -193,7 +193,8 @@ class Search {
         r.insert(r.end(), ra.begin(), ra.end());
       }
     if (model_.armCount() > 2)
-      std::stable_sort(r.begin(), r.end(), [](const RankedGrasp& a, const RankedGrasp& b) { return a.strength > b.strength; });
+      std::stable_sort(r.begin(), r.end(),
+                       [](const RankedGrasp& a, const RankedGrasp& b) { return a.strength > b.strength; });
     return r;
   }
 
@@ -260,6 +261,22 @@ class Search {
       followLockstep(p.y, cand, feasible);
     else
       followEach(p.y, cand, feasible);
+    // At the end of the path the holder must be able to let go; one that cannot
+    // stops one state short, so that the other arm takes over before the end.
+    for (std::size_t i : feasible) {
+      FollowResult& f = cand[i].follow;
+      if (f.reach < L_ - 1e-12 || model_.canLetGo({cand[i].grasp.arm, cand[i].grasp.grasp, f.reach, f.q})) continue;
+      ++out_.stats.cannot_let_go;
+      if (f.track.s.size() >= 2) {
+        f.track.s.pop_back();
+        f.track.q.pop_back();
+        f.reach = f.track.s.back();
+        f.q = f.track.q.back();
+      } else {
+        f.reach = p.y;
+      }
+      f.stop = FollowStop::kLimit;
+    }
     // A continuation must go beyond the holder's reach: every hold makes progress.
     std::vector<Option> out;
     for (std::size_t i : feasible)

@@ -30,6 +30,21 @@ void QueryLoopParams::validate() const {
 
 namespace {
 
+bool samePath(const std::vector<Configuration>& a, const std::vector<Configuration>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if ((a[i].p - b[i].p).norm() > 1e-12 || std::abs(std::abs(a[i].q.dot(b[i].q)) - 1.0) > 1e-12) return false;
+  return true;
+}
+
+/// "12 out of reach, 3 collision, 1 feasible": why grasps were refused.
+std::string verdictSummary(const std::array<int, kGraspVerdicts>& v) {
+  std::string out;
+  for (int i = 0; i < kGraspVerdicts; ++i)
+    if (v[i]) out += (out.empty() ? "" : ", ") + std::to_string(v[i]) + " " + toString(GraspVerdict(i));
+  return out.empty() ? "none" : out;
+}
+
 /// Searches and extracts on one path until solved or out of dead ends.
 PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& path, const QueryLoopParams& params,
                           std::vector<Hold>& holds, std::string& why) {
@@ -51,8 +66,8 @@ PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& p
     for (int v = 0; v < kGraspVerdicts; ++v) att.verdicts[v] += r.stats.verdicts[v];
     att.dead_end_at.insert(att.dead_end_at.end(), r.dead_ends.begin(), r.dead_ends.end());
     if (!r.complete()) {
-      why =
-          std::string("grasp search: ") + toString(r.status) + " after " + std::to_string(att.dead_ends) + " dead ends";
+      why = std::string("grasp search: ") + toString(r.status) + " after " + std::to_string(att.dead_ends) +
+            " dead end(s); grasp checks: " + verdictSummary(att.verdicts);
       return att;
     }
     t = world.elapsed();
@@ -84,6 +99,7 @@ QueryOutcome runQuery(QueryWorld& world, const QueryLoopParams& params) {
   params.validate();
   QueryOutcome out;
   std::string why = "no object path tried";
+  std::vector<std::vector<Configuration>> tried;
   for (int k = 0; k < params.max_object_paths; ++k) {
     if (world.elapsed() > params.time_budget_s) {
       out.status = QueryStatus::kTimeBudget;
@@ -98,6 +114,15 @@ QueryOutcome runQuery(QueryWorld& world, const QueryLoopParams& params) {
       out.reason = "no object path: " + cand.why_none + (k == 0 ? "" : "; before that: " + why);
       return out;
     }
+    // The search is deterministic: the same path would end the same way again.
+    for (const auto& t : tried)
+      if (samePath(t, cand.path)) {
+        out.status = QueryStatus::kPathsSpent;
+        out.reason = "the object planner gave the same path again after " + std::to_string(k) +
+                     " path(s): the cost bumps found no other route on this roadmap; last: " + why;
+        return out;
+      }
+    tried.push_back(cand.path);
     std::vector<Hold> holds;
     PathAttempt att = followOnePath(world, cand.path, params, holds, why);
     att.object_s = object_s;

@@ -35,7 +35,8 @@ class RobotQueryWorld : public QueryWorld {
 
   ObjectPathCandidate planObjectPath() override {
     const auto q = object_planning::runObjectQuery(worlds_, in_.problem, in_.graph, costs_, params_.object, false);
-    if (!q.plan.solved()) return {{}, std::string("the lazy planner found none (") + object_planning::toString(q.plan.status) + ")"};
+    if (!q.plan.solved())
+      return {{}, std::string("the lazy planner found none (") + object_planning::toString(q.plan.status) + ")"};
     return {q.path, ""};
   }
   SearchModel& searchModel(const std::vector<Configuration>& path) override {
@@ -47,7 +48,9 @@ class RobotQueryWorld : public QueryWorld {
   }
   ExtractOutcome extract(const std::vector<Hold>& holds) override {
     Extraction ex = extractPlan(*model_, holds, params_.extraction);
-    if (!ex.ok) return {false, ex.failure->hold, ex.failure->why};
+    if (!ex.ok) {
+      return {false, ex.failure->hold, ex.failure->why};
+    }
     plan_ = std::move(ex.plan);
     return {true, -1, ""};
   }

@@ -4,8 +4,8 @@
 
 #include "regrip/core/error.hpp"
 #include "regrip/grasps/zone_store.hpp"
-#include "regrip/roadmap/grow_session.hpp"
 #include "regrip/ompl_support/seed.hpp"
+#include "regrip/roadmap/grow_session.hpp"
 #include "regrip/scene/keyframes.hpp"
 
 namespace regrip::manipulation {
@@ -69,11 +69,12 @@ QueryStore loadQueryStore(const roadmap::RoadmapStore& store, const scene::Puzzl
   costs.resizeFor(graph);
   const auto plan = grasps::planZoneBuild(store, graph.vertexCount(), grasps::zoneInputsHash(robot), false);
   if (plan.reason != grasps::ZoneBuildPlan::Reason::kUpToDate)
-    throw InputError(store.file().string(), "zones",
-                     std::string("grasp zones are ") +
-                         (plan.everyVertex() ? "missing or computed for another robot or grasp set"
-                                             : "out of date for " + std::to_string(plan.vertices.size()) + " vertices") +
-                         ": run `regrip zones build --store " + store.file().string() + "`");
+    throw InputError(
+        store.file().string(), "zones",
+        std::string("grasp zones are ") +
+            (plan.everyVertex() ? "missing or computed for another robot or grasp set"
+                                : "out of date for " + std::to_string(plan.vertices.size()) + " vertices") +
+            ": run `regrip zones build --store " + store.file().string() + "`");
   const int arms = int(robot.model->arms().size()), ngrasps = int(robot.grasps.grasps.size());
   grasps::ZoneTable zones = grasps::ZoneTable::fromRecords(store.loadZones(), graph.vertexCount(), arms, ngrasps);
   return {std::move(graph), std::move(costs), std::move(zones)};

@@ -255,17 +255,20 @@ std::string plannedAfterSeed(std::uint32_t seed) {
   return formatWaypoints(m);
 }
 
-// Child side of SameSeedSameWaypointsInFreshProcesses: runs only when the parent
-// sets the variable, as the first planning in a fresh process.
-TEST(ArmMotionSeed, ChildPrintsWaypoints) {
+// Child side of SameSeedSameWaypointsInFreshProcesses: when the parent sets the
+// variable, the test binary prints the waypoints of its first planning and exits
+// before any test runs (so the child is no test of its own).
+const bool kRanAsChild = [] {
   const char* seed = std::getenv("REGRIP_ARM_PLANNING_SEED");
-  if (!seed) GTEST_SKIP() << "run by ArmMotionSeed.SameSeedSameWaypointsInFreshProcesses";
+  if (!seed) return false;
   std::printf("<<<\n%s>>>\n", plannedAfterSeed(std::uint32_t(std::atoi(seed))).c_str());
-}
+  std::fflush(stdout);
+  std::_Exit(0);
+}();
 
 std::string runChild(const std::filesystem::path& self, int seed) {
   const std::string cmd = "REGRIP_ARM_PLANNING_SEED=" + std::to_string(seed) + " '" + self.string() +
-                          "' --gtest_filter=ArmMotionSeed.ChildPrintsWaypoints 2>/dev/null";
+                          "' 2>/dev/null";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return {};
   std::string out;

@@ -13,9 +13,11 @@ namespace {
 
 using mock::ScriptedModel;
 
+// The paper's rules alone: hand-off only at the holder's last feasible state.
 SearchParams params(int m) {
   SearchParams p;
   p.m = m;
+  p.handoff_backoffs = 0;
   return p;
 }
 
@@ -202,6 +204,46 @@ TEST(GraspSequence, LockstepChoosesAsSequentialDoesWithTheSameWork) {
   EXPECT_NEAR(a.stats.followed, 2.3, 1e-9);
   EXPECT_NEAR(b.stats.followed, 2.3, 1e-9);  // both end-reaching ones advance together
   EXPECT_EQ(a.holds[0].grasp, 0);            // tie at the end: the better rank
+}
+
+TEST(GraspSequence, HandsOffALittleEarlierWhenNothingContinuesAtTheLastState) {
+  SearchParams p = params(8);
+  p.handoff_backoffs = 2;
+  p.handoff_backoff_step = 0.02;
+  // Arm 0 holds to 0.6. There, arm 1's grasp 2 is refused (the holder's retreat
+  // blocked, scripted at exactly 0.6); 0.02 earlier it is feasible and reaches the end.
+  ScriptedModel m2;
+  m2.grasps[{0, 0}] = {0, 0.6, 0.9};
+  m2.grasps[{1, 2}] = {0.5, 1.0, 0.5};
+  m2.refuse_at = {{1, 2, 0.6}};
+  const auto r = searchGraspSequence(m2, p);
+  ASSERT_TRUE(r.complete());
+  ASSERT_EQ(r.holds.size(), 2u);
+  EXPECT_NEAR(r.holds[1].from, 0.58, 1e-9);  // handed over 0.02 before the holder's reach
+  EXPECT_EQ(r.holds[1].grasp, 2);
+  // The first hold's track ends where the second begins.
+  EXPECT_NEAR(r.holds[0].to, 0.58, 1e-9);
+  EXPECT_NEAR(r.holds[0].track.s.back(), 0.58, 1e-9);
+  // Without back-off points the same script is a dead end at 0.6.
+  ScriptedModel m3 = m2;
+  p.handoff_backoffs = 0;
+  const auto r3 = searchGraspSequence(m3, p);
+  EXPECT_FALSE(r3.complete());
+  EXPECT_EQ(r3.dead_ends.front(), 0.6);
+}
+
+TEST(GraspSequence, AHolderThatCannotLetGoAtTheGoalHandsOverBeforeIt) {
+  ScriptedModel mdl;
+  mdl.grasps[{0, 0}] = {0, 1.0, 0.9};    // carries the object to the end ...
+  mdl.cannot_let_go = {{0, 0}};          // ... but cannot release it there
+  mdl.grasps[{1, 0}] = {0.9, 1.0, 0.5};  // arm 1 can take it near the end, and let go
+  const auto r = searchGraspSequence(mdl, params(8));
+  ASSERT_TRUE(r.complete());
+  ASSERT_EQ(r.holds.size(), 2u);
+  EXPECT_LT(r.holds[0].to, 1.0);
+  EXPECT_EQ(r.holds[1].arm, 1);
+  EXPECT_DOUBLE_EQ(r.holds[1].to, 1.0);
+  EXPECT_EQ(r.stats.cannot_let_go, 1);
 }
 
 TEST(GraspSequence, RejectsBadParameters) {

@@ -29,26 +29,29 @@ class ScriptedWorld : public QueryWorld {
   };
   std::vector<Bump> bumps;
   int paths_planned = 0;
+  bool repeat_first = false;  // the planner gives path 0 every time (the bumps steer nothing)
   double clock = 0;
 
   ObjectPathCandidate planObjectPath() override {
     clock += 1.0;
     if (paths_planned >= int(models.size())) return {{}, "the roadmap has no other path"};
-    const int k = paths_planned++;
+    const int k = repeat_first ? 0 : paths_planned;
+    ++paths_planned;
     return {{Configuration({double(k), 0, 0}, Eigen::Quaterniond::Identity())}, ""};
   }
   SearchModel& searchModel(const std::vector<Configuration>& path) override { return models.at(index(path)); }
+  int current() const { return repeat_first ? 0 : paths_planned - 1; }
   void bump(const std::vector<Configuration>& path, double s, double sign) override {
     bumps.push_back({index(path), s, sign});
   }
   ExtractOutcome extract(const std::vector<Hold>& holds) override {
-    const int k = paths_planned - 1;
+    const int k = current();
     for (int h = 0; h < int(holds.size()); ++h)
       if (extraction_fails.erase({k, h})) return {false, h, "scripted failure"};
     return {true, -1, ""};
   }
   void exclude(int arm, int grasp, double s) override {
-    models.at(paths_planned - 1).excluded.insert({arm, grasp, std::llround(s * 1e6)});
+    models.at(current()).excluded.insert({arm, grasp, std::llround(s * 1e6)});
   }
   double elapsed() const override { return clock; }
 
@@ -131,6 +134,17 @@ TEST(QueryLoop, ExtractionFailuresCountAgainstThePathsDeadEnds) {
   EXPECT_EQ(w.paths_planned, 2);
   EXPECT_FALSE(r.attempts[0].solved);
   EXPECT_TRUE(r.attempts[1].solved);
+}
+
+TEST(QueryLoop, StopsWhenTheSamePathComesBack) {
+  ScriptedWorld w;
+  w.models = {deadEndPath(), twoHoldPath()};
+  w.repeat_first = true;
+  const auto r = runQuery(w, params());
+  EXPECT_EQ(r.status, QueryStatus::kPathsSpent);
+  EXPECT_EQ(w.paths_planned, 2);     // asked once more, got the same path ...
+  EXPECT_EQ(r.attempts.size(), 1u);  // ... and did not search it again
+  EXPECT_NE(r.reason.find("same path"), std::string::npos) << r.reason;
 }
 
 TEST(QueryLoop, NoObjectPathAtAll) {

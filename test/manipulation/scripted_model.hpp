@@ -26,6 +26,8 @@ class ScriptedModel : public SearchModel {
   int arms = 2;
   std::map<std::pair<int, int>, Script> grasps;              // (arm, grasp) -> script
   std::set<std::pair<int, int>> clash;                       // (holder grasp, incoming grasp), arms 0 / 1 in that order
+  std::set<std::tuple<int, int, double>> refuse_at;          // (arm, grasp, s): refused at exactly that point
+  std::set<std::pair<int, int>> cannot_let_go;               // (arm, grasp) that cannot release at the end
   std::set<std::tuple<int, int, long long>> excluded;        // (arm, grasp, s in micro-units)
   mutable std::vector<std::tuple<int, int, double>> checks;  // (arm, grasp, s) of every checkGrasp
   mutable std::vector<std::pair<int, int>> holders;          // (holder arm, holder grasp) seen at each hand-off check
@@ -59,6 +61,11 @@ class ScriptedModel : public SearchModel {
       c.verdict = GraspVerdict::kExcluded;
       return c;
     }
+    for (const auto& [ra, rg, rs] : refuse_at)
+      if (ra == arm && rg == grasp && std::abs(rs - s) < 1e-9) {
+        c.verdict = GraspVerdict::kRetreatBlocked;
+        return c;
+      }
     const Script& sc = grasps.at({arm, grasp});
     if (s < sc.lo - 1e-12 || s > sc.hi + 1e-12) return c;  // kNoIk
     if (holder && (clash.count({holder->grasp, grasp}) || clash.count({grasp, holder->grasp}))) {
@@ -77,12 +84,20 @@ class ScriptedModel : public SearchModel {
     f.stop = f.reach >= length ? FollowStop::kEndOfPath : f.reach >= until ? FollowStop::kLimit : FollowStop::kNoIk;
     f.q = from.q;
     f.q[0] = f.reach;
-    f.track.s = {from.s, f.reach};
-    f.track.q = {from.q, f.q};
+    // States every 0.01 of the path, as a real follow at its resolution.
+    for (int k = 0; from.s + 0.01 * k < f.reach - 1e-9; ++k) {
+      const double x = from.s + 0.01 * k;
+      f.track.s.push_back(x);
+      f.track.q.push_back(from.q);
+      f.track.q.back()[0] = x;
+    }
+    f.track.s.push_back(f.reach);
+    f.track.q.push_back(f.q);
     std::lock_guard<std::mutex> lock(mutex.m);
     followed += f.reach - from.s;
     return f;
   }
+  bool canLetGo(const ArmOnPath& at_end) const override { return !cannot_let_go.count({at_end.arm, at_end.grasp}); }
   int checksAt(double s) const {
     int n = 0;
     for (const auto& c : checks) n += std::abs(std::get<2>(c) - s) < 1e-12;

@@ -40,7 +40,7 @@ inline arm_planning::ArmMotionParams extractionArmParams() {
 
 struct ExtractionParams {
   arm_planning::ArmMotionParams arm = extractionArmParams();  ///< transit and park motions
-  plan::TimingParams timing;          ///< time stamps from the URDF velocity limits
+  plan::TimingParams timing;                                  ///< time stamps from the URDF velocity limits
   /// Points are inserted so no joint moves more than this between two plan points
   /// [rad]: well below the validator's jump bound (plan::ValidationParams).
   double max_joint_step = 0.05;
@@ -50,9 +50,9 @@ struct ExtractionParams {
 
 /// A switch that extraction could not carry out.
 struct ExtractionFailure {
-  int hold = -1;   ///< index of the hold whose grasp could not be reached
+  int hold = -1;  ///< index of the hold whose grasp could not be reached
   int arm = -1, grasp = -1;
-  double s = 0;    ///< path distance of the switch
+  double s = 0;  ///< path distance of the switch
   std::string why;
 };
 
@@ -68,6 +68,7 @@ struct [[nodiscard]] Extraction {
 /// Extracts the plan for `holds` (a complete sequence on `model`'s path, from
 /// searchGraspSequence). Arm motion planning uses OMPL's global generator: seed it
 /// once per process (roadmap::seedOmpl) for repeatable plans.
-Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& holds, const ExtractionParams& params = {});
+Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& holds,
+                       const ExtractionParams& params = {});
 
 }  // namespace regrip::manipulation

@@ -50,6 +50,8 @@ class GraspLayerModel : public SearchModel {
   std::vector<RankedGrasp> rank(double s, int arm) const override;
   GraspCheck checkGrasp(int arm, int grasp, double s, const ArmOnPath* holder) const override;
   FollowResult follow(const ArmOnPath& from, double until) const override;
+  /// Opening the gripper and the straight retreat at the goal, every other arm at home.
+  bool canLetGo(const ArmOnPath& at_end) const override;
 
   const std::vector<Configuration>& path() const { return path_; }
   const grasps::GraspChecker& checker() const { return checker_; }

@@ -101,6 +101,10 @@ class SearchModel {
   /// Follows the path from `from` (the arm on its grasp), the other arms parked,
   /// until it cannot go on or reaches path distance `until`.
   virtual FollowResult follow(const ArmOnPath& from, double until) const = 0;
+  /// Can the arm, on its grasp at the end of the path (the goal), open and leave
+  /// (its retreat)? A hold that reaches the end but cannot let go there must hand
+  /// the object over before the end.
+  virtual bool canLetGo(const ArmOnPath& /*at_end*/) const { return true; }
 };
 
 /// How the m candidates of a selection point are evaluated. Against a model whose
@@ -155,9 +159,10 @@ struct SearchStats {
   int grasps_tested = 0;  ///< checkGrasp calls
   /// checkGrasp answers by verdict (index: GraspVerdict): why grasps were refused.
   std::array<int, kGraspVerdicts> verdicts{};
-  int follows = 0;        ///< follow calls (lockstep: one per candidate and round)
+  int follows = 0;  ///< follow calls (lockstep: one per candidate and round)
   int dead_ends = 0;
-  double followed = 0;  ///< path distance followed over all candidates [metric units]
+  double followed = 0;    ///< path distance followed over all candidates [metric units]
+  int cannot_let_go = 0;  ///< candidates that reached the end but could not let go there
 };
 
 enum class SearchStatus {

@@ -81,7 +81,7 @@ struct PathAttempt {
   int grasps_tested = 0;
   std::array<int, kGraspVerdicts> verdicts{};  ///< the grasp checks' answers (index: GraspVerdict)
   std::vector<double> dead_end_at;             ///< path distance of every dead end [metric units]
-  int switches = 0;  ///< of the extracted sequence
+  int switches = 0;                            ///< of the extracted sequence
   bool solved = false;
   double length = 0;                                    ///< of the path [metric units]
   double object_s = 0, search_s = 0, extraction_s = 0;  ///< the paper's three stages on this path [s]

@@ -21,10 +21,10 @@
 namespace regrip::manipulation {
 
 struct SolveParams {
-  QueryLoopParams loop;                        ///< m, dead ends, object paths, time budget, unbumps
-  GraspLayerModelParams model;                 ///< k, seed, reach filter
-  ExtractionParams extraction;                 ///< arm motions, timing
-  object_planning::LazyPlannerParams object;   ///< the object path and the cost bumps' q and r
+  QueryLoopParams loop;                       ///< m, dead ends, object paths, time budget, unbumps
+  GraspLayerModelParams model;                ///< k, seed, reach filter
+  ExtractionParams extraction;                ///< arm motions, timing
+  object_planning::LazyPlannerParams object;  ///< the object path and the cost bumps' q and r
   /// @throws InputError naming the field for an invalid value.
   void validate() const;
 };

@@ -1,0 +1,115 @@
+// `regrip solve` and `regrip plan validate` as a user runs them: the store built
+// once in the user's cache, the plan written and validated, the same seed giving
+// the same plan, an unreachable problem ending with status 1 and a reason, bad
+// input with status 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "regrip/scene/scene.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+/// Runs regrip with XDG_CACHE_HOME=cache (each test its own: ctest runs tests in parallel).
+Run run(const fs::path& cache, const std::string& args) {
+  const std::string cmd = "XDG_CACHE_HOME=" + cache.string() + " " + REGRIP_BINARY + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), out};
+}
+
+nlohmann::json readJson(const fs::path& f) {
+  std::ifstream in(f);
+  return nlohmann::json::parse(in);
+}
+
+class SolveCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           (std::string("regrip_solve_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(SolveCli, SolvesChangeOnAFreshCacheAndThePlanValidates) {
+  const auto r = run(dir_ / "cache", "solve --problem change -o " + (dir_ / "plan.json").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("growing the roadmap"), std::string::npos) << r.out;  // built once ...
+  EXPECT_NE(r.out.find("computing grasp zones"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("solved"), std::string::npos) << r.out;
+  const auto v = run(dir_ / "cache", "plan validate " + (dir_ / "plan.json").string());
+  EXPECT_EQ(v.status, 0) << v.out;
+  // ... and reused: the second query builds nothing.
+  const auto again = run(dir_ / "cache", "solve --problem change --json");
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_EQ(again.out.find("growing the roadmap"), std::string::npos) << again.out;
+  const auto j = nlohmann::json::parse(again.out.substr(again.out.find('{')));
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_GE(j["grasp_switches"].get<int>(), 1);
+  EXPECT_GE(j["grasps_tested"].get<int>(), j["grasp_switches"].get<int>());
+}
+
+TEST_F(SolveCli, TheSameSeedGivesTheSamePlan) {
+  ASSERT_EQ(run(dir_ / "cache", "solve --problem flip --seed 3 -o " + (dir_ / "a.json").string()).status, 0);
+  ASSERT_EQ(run(dir_ / "cache", "solve --problem flip --seed 3 -o " + (dir_ / "b.json").string()).status, 0);
+  auto a = readJson(dir_ / "a.json"), b = readJson(dir_ / "b.json");
+  // Everything but the measured stage times (wall clock) must be the same bytes.
+  for (auto* j : {&a, &b})
+    for (const char* k : {"puzzle_plan_s", "grasp_selection_s", "plan_extraction_s"}) (*j)["summary"].erase(k);
+  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_GT(a["points"].size(), 10u);
+}
+
+TEST_F(SolveCli, AnUnreachableProblemEndsWithStatusOneAndAReason) {
+  // The bundled puzzle with the robot moved 3 m back from the card: no grasp is reachable.
+  const fs::path pz = dir_ / "puzzle";
+  fs::create_directories(pz);
+  for (const char* f : {"scene.yaml", "problems.yaml", "queries.yaml", "grasps.yaml"})
+    fs::copy(regrip::scene::bundledPuzzleDir() / f, pz / f);
+  const fs::path robots = regrip::scene::bundledPuzzleDir() / ".." / ".." / "robots" / "pr2_arms";
+  std::ofstream(pz / "robot.yaml") << "format: regrip-robot/1\nrobot: pr2_arms\n"
+                                   << "urdf: " << (robots / "pr2_arms.urdf").string() << "\n"
+                                   << "groups: " << (robots / "groups.yaml").string() << "\n"
+                                   << "base_pose: {p: [0.0, 3.55, -0.69], rpy: [0.0, 0.0, -1.5707963267948966]}\n";
+  const auto r = run(dir_ / "cache", "solve --puzzle " + pz.string() + " --problem change --time 60");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("not solved:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("out of reach"), std::string::npos) << r.out;  // the reason names why grasps failed
+}
+
+TEST_F(SolveCli, BadInputIsStatusTwoNamingTheField) {
+  auto r = run(dir_ / "cache", "solve --problem change --m 0");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("--m"), std::string::npos) << r.out;
+  r = run(dir_ / "cache", "solve --problem nosuch");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("nosuch"), std::string::npos) << r.out;
+  r = run(dir_ / "cache", "solve --problem change --store " + (dir_ / "missing.db").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("missing.db"), std::string::npos) << r.out;
+  r = run(dir_ / "cache", "solve --problem change --time -1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("time"), std::string::npos) << r.out;
+}
+
+}  // namespace
