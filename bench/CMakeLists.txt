@@ -1,4 +1,4 @@
-# Google Benchmark kernels (STYLE.md 9): one binary over every bench/*.cpp.
+# Google Benchmark kernels (docs/benchmarks.md): one binary over every bench/*.cpp.
 find_package(benchmark REQUIRED)
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(bench_srcs)

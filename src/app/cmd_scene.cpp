@@ -14,9 +14,12 @@ namespace {
 
 const char* roleName(scene::Role r) {
   switch (r) {
-    case scene::Role::kFixed: return "fixed";
-    case scene::Role::kObstacle: return "obstacle";
-    case scene::Role::kMovable: return "movable";
+    case scene::Role::kFixed:
+      return "fixed";
+    case scene::Role::kObstacle:
+      return "obstacle";
+    case scene::Role::kMovable:
+      return "movable";
   }
   return "?";
 }
@@ -26,9 +29,10 @@ int sceneCheck(const std::filesystem::path& dir) {
   const auto& s = pz.scene;
   std::printf("puzzle %s  (scene '%s', geometry hash %s)\n", dir.string().c_str(), s.name.c_str(),
               s.geometryHash().c_str());
-  std::printf("metric length L = %g m, motion resolution = %g, workspace of the movable origin [%g %g %g] .. [%g %g %g]\n",
-              s.metric_length, s.motion_resolution, s.workspace_min.x(), s.workspace_min.y(), s.workspace_min.z(),
-              s.workspace_max.x(), s.workspace_max.y(), s.workspace_max.z());
+  std::printf(
+      "metric length L = %g m, motion resolution = %g, workspace of the movable origin [%g %g %g] .. [%g %g %g]\n",
+      s.metric_length, s.motion_resolution, s.workspace_min.x(), s.workspace_min.y(), s.workspace_min.z(),
+      s.workspace_max.x(), s.workspace_max.y(), s.workspace_max.z());
   std::printf("objects:\n");
   auto row = [](const scene::SceneObject& o) {
     std::printf("  %-10s %-9s %-17s %6zu triangles%s\n", o.name.c_str(), roleName(o.role), o.shape_type.c_str(),
@@ -43,7 +47,9 @@ int sceneCheck(const std::filesystem::path& dir) {
     const auto a = world.check(p.start), b = world.check(p.goal);
     std::string obstacles;
     for (const auto& o : p.obstacles) obstacles += (obstacles.empty() ? "" : ", ") + o.name;
-    auto verdict = [](const collision::StateReport& r) { return r.valid ? std::string("valid") : "INVALID (" + r.hit + ")"; };
+    auto verdict = [](const collision::StateReport& r) {
+      return r.valid ? std::string("valid") : "INVALID (" + r.hit + ")";
+    };
     std::printf("  %-16s start %-8s goal %-8s obstacles: %s\n", p.name.c_str(), verdict(a).c_str(), verdict(b).c_str(),
                 obstacles.empty() ? "none" : obstacles.c_str());
     if ((!a.valid || !b.valid) && !firstInvalid) firstInvalid = &p;
@@ -76,7 +82,8 @@ void sceneExport(const std::filesystem::path& dir, const std::filesystem::path& 
 }  // namespace
 
 void addPuzzleOption(CLI::App& cmd, std::string& dir) {
-  cmd.add_option("--puzzle", dir, "puzzle directory (scene.yaml, problems.yaml); default: the bundled ring-and-card puzzle");
+  cmd.add_option("--puzzle", dir,
+                 "puzzle directory (scene.yaml, problems.yaml); default: the bundled ring-and-card puzzle");
 }
 
 std::filesystem::path puzzleDirOrDefault(const std::string& dir) {
@@ -87,7 +94,8 @@ void addSceneCommands(CLI::App& app) {
   auto* sc = app.add_subcommand("scene", "inspect and export puzzle scenes");
   sc->require_subcommand(1);
   static std::string dir, out;
-  auto* check = sc->add_subcommand("check", "load a puzzle; print its objects and whether each problem's start and goal are valid");
+  auto* check = sc->add_subcommand(
+      "check", "load a puzzle; print its objects and whether each problem's start and goal are valid");
   addPuzzleOption(*check, dir);
   check->callback([] { sceneCheck(puzzleDirOrDefault(dir)); });
   auto* exp = sc->add_subcommand("export", "write OBJ files of the scene at each problem's start and goal");

@@ -12,14 +12,14 @@ namespace regrip::app {
 void addPuzzleOption(CLI::App& cmd, std::string& dir);
 std::filesystem::path puzzleDirOrDefault(const std::string& dir);
 
-void addSceneCommands(CLI::App& app);    // cmd_scene.cpp: scene check | export
-void addBenchCommands(CLI::App& app);    // cmd_bench.cpp: bench ompl | object (+ addRobotBenchCommands)
-void addRoadmapCommands(CLI::App& app);  // cmd_roadmap.cpp: roadmap build | info
-void addPlanCommands(CLI::App& app);     // cmd_plan.cpp: plan object
+void addSceneCommands(CLI::App& app);         // cmd_scene.cpp: scene check | export
+void addBenchCommands(CLI::App& app);         // cmd_bench.cpp: bench ompl | object (+ addRobotBenchCommands)
+void addRoadmapCommands(CLI::App& app);       // cmd_roadmap.cpp: roadmap build | info
+void addPlanCommands(CLI::App& app);          // cmd_plan.cpp: plan object
 void addPlanValidateCommand(CLI::App& plan);  // cmd_plan_validate.cpp: plan validate
-void addRobotCommands(CLI::App& app);    // cmd_robot.cpp: grasps check, zones build | info
+void addRobotCommands(CLI::App& app);         // cmd_robot.cpp: grasps check, zones build | info
 void addRobotBenchCommands(CLI::App& bench);  // cmd_robot.cpp: bench ik (and other robot kernels)
 void addViewCommands(CLI::App& app);
-void addSolveCommands(CLI::App& app);    // cmd_solve.cpp: solve (paper III-D)     // cmd_view.cpp: view
+void addSolveCommands(CLI::App& app);  // cmd_solve.cpp: solve (paper III-D)     // cmd_view.cpp: view
 
 }  // namespace regrip::app

@@ -70,7 +70,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// The planner by name. Private on purpose: it becomes ompl_support's factory
-/// (shared/DESIGN.md, layers) once that layer exists.
+/// (docs/architecture.md, "Layers") once that layer exists.
 ob::PlannerPtr makePlanner(const ob::SpaceInformationPtr& si, const std::string& name) {
   if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
   if (name == "RRT") return std::make_shared<og::RRT>(si);

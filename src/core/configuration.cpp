@@ -16,9 +16,7 @@ Eigen::Isometry3d Configuration::isometry() const {
   return X;
 }
 
-Configuration Configuration::operator*(const Configuration& o) const {
-  return {p + q * o.p, (q * o.q).normalized()};
-}
+Configuration Configuration::operator*(const Configuration& o) const { return {p + q * o.p, (q * o.q).normalized()}; }
 
 Configuration Configuration::inverse() const {
   const Eigen::Quaterniond qi = q.conjugate();
@@ -32,8 +30,8 @@ bool Configuration::isValid(double tol) const {
 std::string Configuration::str() const {
   std::ostringstream s;
   s.precision(6);
-  s << "p=[" << p.x() << ", " << p.y() << ", " << p.z() << "] q(wxyz)=[" << q.w() << ", " << q.x() << ", "
-    << q.y() << ", " << q.z() << "]";
+  s << "p=[" << p.x() << ", " << p.y() << ", " << p.z() << "] q(wxyz)=[" << q.w() << ", " << q.x() << ", " << q.y()
+    << ", " << q.z() << "]";
   return s.str();
 }
 

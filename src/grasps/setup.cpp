@@ -25,7 +25,8 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle) {
   const Reader top = Reader::loadFile(pr.file.string());
   top.onlyKeys({"format", "robot", "urdf", "groups", "package_path", "base_pose"});
   const std::string f = top["format"].string();
-  if (f != kRobotFormat) top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
+  if (f != kRobotFormat)
+    top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
   const std::string name = top["robot"].string();
   if (!puzzle.scene.robot.empty() && puzzle.scene.robot != name)
     top["robot"].fail("names robot '" + name + "' but " + puzzle.scene.file.string() + " is for robot '" +
@@ -46,8 +47,9 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle) {
   pr.X_WR = top["base_pose"].pose();
   pr.grasps = loadGraspSet(puzzle.dir / "grasps.yaml");
   if (pr.grasps.object != puzzle.scene.movable.name)
-    throw InputError(pr.grasps.file.string(), "object",
-                     "is '" + pr.grasps.object + "' but the scene's movable object is '" + puzzle.scene.movable.name + "'");
+    throw InputError(
+        pr.grasps.file.string(), "object",
+        "is '" + pr.grasps.object + "' but the scene's movable object is '" + puzzle.scene.movable.name + "'");
   validateGraspSet(pr.grasps, *pr.model);
   return pr;
 }

@@ -44,7 +44,8 @@ std::vector<Suggestion> suggestGrasps(const roadmap::Graph& graph, const ZoneTab
       out.push_back({a, g, s});
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const Suggestion& p, const Suggestion& q) { return p.strength > q.strength; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Suggestion& p, const Suggestion& q) { return p.strength > q.strength; });
   return out;
 }
 

@@ -81,14 +81,16 @@ ZoneResult computeZones(const GraspChecker& checker, const roadmap::Graph& graph
     const std::size_t b1 = std::min(vertices.size(), b0 + std::size_t(params.batch_vertices));
     std::vector<roadmap::ZoneRecord> batch((b1 - b0) * per_vertex);
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        GraspWorkspace& ws = workspaces.local();
-        for (std::size_t t = r.begin(); t != r.end(); ++t) {
-          const roadmap::VertexId v = vertices[b0 + t / per_vertex];
-          const Pair& p = pairs[t % per_vertex];
-          batch[t] = {v, p.arm, p.grasp, zoneValue(checker, ws, graph, v, p.arm, p.grasp, zoneSeed(params.seed, v, p.arm, p.grasp))};
-        }
-      });
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, batch.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+            GraspWorkspace& ws = workspaces.local();
+            for (std::size_t t = r.begin(); t != r.end(); ++t) {
+              const roadmap::VertexId v = vertices[b0 + t / per_vertex];
+              const Pair& p = pairs[t % per_vertex];
+              batch[t] = {v, p.arm, p.grasp,
+                          zoneValue(checker, ws, graph, v, p.arm, p.grasp, zoneSeed(params.seed, v, p.arm, p.grasp))};
+            }
+          });
     });
     out.records.insert(out.records.end(), batch.begin(), batch.end());
     out.vertices_done = b1;

@@ -8,7 +8,8 @@
 
 namespace regrip::object_planning {
 
-std::vector<Configuration> shortcutPath(const collision::CollisionWorld& world, const std::vector<Configuration>& path) {
+std::vector<Configuration> shortcutPath(const collision::CollisionWorld& world,
+                                        const std::vector<Configuration>& path) {
   if (path.size() < 3) return path;
   auto si = roadmap::makeSpaceInformation(world);
   ompl::geometric::PathGeometric pg(si);

@@ -86,7 +86,8 @@ double RoadmapGrower::roadmapDistance(const Graph& graph, const Configuration& a
     std::vector<VertexId> near = graph.near(X, params_.radius);
     if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
     for (VertexId n : near)
-      if (world_.isMotionValid(X, graph.vertex(n))) sg.extra_edges.push_back({self, n, graph.metric()(X, graph.vertex(n))});
+      if (world_.isMotionValid(X, graph.vertex(n)))
+        sg.extra_edges.push_back({self, n, graph.metric()(X, graph.vertex(n))});
   }
   const auto r = astar(
       sg, A, B, [](int, VertexId, VertexId, double len) { return len; }, [](VertexId) { return true; });

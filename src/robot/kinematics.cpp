@@ -16,7 +16,7 @@ inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d& a, double angle) {
   const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
   Eigen::Matrix3d R;
   R << c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),  //
-      t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x(),     //
+      t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x(),   //
       t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z();
   return R;
 }
@@ -130,7 +130,8 @@ double KinematicChain::reach() const {
   double r = X_tip_.p.norm();
   for (int i = 0; i < dof_; ++i) {
     if (i > 0) r += joints_[i].X_prev.p.norm();
-    if (joints_[i].type == ChainJointType::kPrismatic) r += std::max(std::abs(joints_[i].lower), std::abs(joints_[i].upper));
+    if (joints_[i].type == ChainJointType::kPrismatic)
+      r += std::max(std::abs(joints_[i].lower), std::abs(joints_[i].upper));
   }
   return r;
 }

@@ -87,7 +87,9 @@ class ModelBuilder {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const { throw InputError(file_, field, what); }
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw InputError(file_, field, what);
+  }
 
   void parseUrdf() {
     std::ifstream in(file_);
@@ -151,11 +153,20 @@ class ModelBuilder {
     j.X_PJ = toConfiguration(uj.parent_to_joint_origin_transform);
     j.axis = Eigen::Vector3d(uj.axis.x, uj.axis.y, uj.axis.z);
     switch (uj.type) {
-      case urdf::Joint::FIXED: j.type = JointType::kFixed; break;
-      case urdf::Joint::REVOLUTE: j.type = JointType::kRevolute; break;
-      case urdf::Joint::CONTINUOUS: j.type = JointType::kContinuous; break;
-      case urdf::Joint::PRISMATIC: j.type = JointType::kPrismatic; break;
-      default: fail(field + ".type", "unsupported joint type (regrip supports fixed, revolute, continuous, prismatic)");
+      case urdf::Joint::FIXED:
+        j.type = JointType::kFixed;
+        break;
+      case urdf::Joint::REVOLUTE:
+        j.type = JointType::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        j.type = JointType::kContinuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        j.type = JointType::kPrismatic;
+        break;
+      default:
+        fail(field + ".type", "unsupported joint type (regrip supports fixed, revolute, continuous, prismatic)");
     }
     if (j.type != JointType::kFixed) {
       if (!(j.axis.norm() > 1e-9)) fail(field + ".axis", "must be non-zero");
@@ -173,7 +184,8 @@ class ModelBuilder {
     }
     if (j.type != JointType::kFixed && uj.limits) {
       j.velocity = uj.limits->velocity;
-      if (!(j.velocity > 0) || !std::isfinite(j.velocity)) fail(field + ".limit.velocity", "must be positive and finite");
+      if (!(j.velocity > 0) || !std::isfinite(j.velocity))
+        fail(field + ".limit.velocity", "must be positive and finite");
     }
     if (uj.mimic) {
       mimic_names_[m_->joints_.size()] = uj.mimic->joint_name;
@@ -292,9 +304,15 @@ class ModelBuilder {
       // Exact extents of the primitives (the picture meshes are inscribed).
       double extent = 0;
       switch (p.kind) {
-        case CollisionPrimitive::Kind::kBox: extent = 0.5 * p.box_size.norm(); break;
-        case CollisionPrimitive::Kind::kSphere: extent = p.radius; break;
-        case CollisionPrimitive::Kind::kCylinder: extent = std::hypot(p.radius, 0.5 * p.length); break;
+        case CollisionPrimitive::Kind::kBox:
+          extent = 0.5 * p.box_size.norm();
+          break;
+        case CollisionPrimitive::Kind::kSphere:
+          extent = p.radius;
+          break;
+        case CollisionPrimitive::Kind::kCylinder:
+          extent = std::hypot(p.radius, 0.5 * p.length);
+          break;
         case CollisionPrimitive::Kind::kMesh:
           for (const auto& v : p.mesh->vertices) r = std::max(r, (p.X_LG * v - link.sphere_center).norm());
           continue;
@@ -310,7 +328,8 @@ class ModelBuilder {
     const Reader top = Reader::loadFile(groups.string());
     top.onlyKeys({"format", "robot", "arms", "allowed_collisions"});
     const std::string f = top["format"].string();
-    if (f != kGroupsFormat) top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGroupsFormat + "')");
+    if (f != kGroupsFormat)
+      top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGroupsFormat + "')");
     if (top.has("robot") && top["robot"].string() != m_->name_)
       top["robot"].fail("names robot '" + top["robot"].string() + "' but the URDF is robot '" + m_->name_ + "'");
     const Reader arms = top["arms"];

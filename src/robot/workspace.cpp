@@ -52,8 +52,7 @@ void updateKinematics(const RobotModel& model, const Configuration& X_WR, Worksp
     }
     ws.X_WL[J.child] = X;
   }
-  for (std::size_t l = 0; l < links.size(); ++l)
-    ws.sphere_W[l] = ws.X_WL[l].p + ws.X_WL[l].R * links[l].sphere_center;
+  for (std::size_t l = 0; l < links.size(); ++l) ws.sphere_W[l] = ws.X_WL[l].p + ws.X_WL[l].R * links[l].sphere_center;
 }
 
 }  // namespace regrip::robot

@@ -267,8 +267,7 @@ const bool kRanAsChild = [] {
 }();
 
 std::string runChild(const std::filesystem::path& self, int seed) {
-  const std::string cmd = "REGRIP_ARM_PLANNING_SEED=" + std::to_string(seed) + " '" + self.string() +
-                          "' 2>/dev/null";
+  const std::string cmd = "REGRIP_ARM_PLANNING_SEED=" + std::to_string(seed) + " '" + self.string() + "' 2>/dev/null";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return {};
   std::string out;

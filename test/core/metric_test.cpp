@@ -1,15 +1,18 @@
+#include "regrip/core/metric.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
 
 #include "regrip/core/interpolation.hpp"
-#include "regrip/core/metric.hpp"
 #include "regrip/core/rng.hpp"
 
 namespace regrip {
 namespace {
 
-Configuration randomConfig(Rng& rng) { return rng.configuration(Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2)); }
+Configuration randomConfig(Rng& rng) {
+  return rng.configuration(Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2));
+}
 
 TEST(Metric, AxiomsOnRandomSamples) {
   const Metric d(0.05);
@@ -35,9 +38,11 @@ TEST(Metric, QuaternionSignDoesNotMatter) {
 TEST(Metric, KnownValues) {
   const Metric d(0.05);
   const Configuration a;
-  const Configuration b({0.03, 0.04, 0.0}, Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ())));
+  const Configuration b({0.03, 0.04, 0.0},
+                        Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ())));
   EXPECT_NEAR(d(a, b), 0.05 + 0.05 * std::numbers::pi / 2, 1e-12);
-  const Configuration half({0, 0, 0}, Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX())));
+  const Configuration half({0, 0, 0},
+                           Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX())));
   EXPECT_NEAR(d(a, half), 0.05 * std::numbers::pi, 1e-9);  // angle near pi stays exact
 }
 

@@ -56,7 +56,9 @@ class GraspFile : public ::testing::Test {
     std::ofstream(dir_ / "robot.yaml") << text;
   }
   void TearDown() override { fs::remove_all(dir_); }
-  void write(const std::string& body) { std::ofstream(dir_ / "grasps.yaml") << "format: regrip-grasps/1\nobject: ring\n" << body; }
+  void write(const std::string& body) {
+    std::ofstream(dir_ / "grasps.yaml") << "format: regrip-grasps/1\nobject: ring\n" << body;
+  }
   InputError error() {
     try {
       (void)loadPuzzleRobot(scene::loadPuzzle(dir_));
@@ -89,7 +91,8 @@ TEST_F(GraspFile, ErrorsNameTheFileAndTheField) {
 TEST_F(GraspFile, TheCliExitsWithStatus2) {
   write("grasps:\n  - id: a\n    grasp_pose: {p: [0, 0]}\n    grasp_posture: {opening: 0.01}\n");
   const std::string out = (dir_ / "out.txt").string();
-  const int rc = std::system((std::string(REGRIP_BINARY) + " grasps check --puzzle " + dir_.string() + " > " + out + " 2>&1").c_str());
+  const int rc = std::system(
+      (std::string(REGRIP_BINARY) + " grasps check --puzzle " + dir_.string() + " > " + out + " 2>&1").c_str());
   ASSERT_TRUE(WIFEXITED(rc));
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   std::ifstream in(out);

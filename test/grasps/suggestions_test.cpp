@@ -1,7 +1,7 @@
 // Suggestion strengths and their order on a hand-made case (paper section III-B).
-#include <gtest/gtest.h>
-
 #include "regrip/grasps/suggestions.hpp"
+
+#include <gtest/gtest.h>
 
 namespace regrip::grasps {
 namespace {

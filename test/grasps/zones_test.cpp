@@ -54,7 +54,9 @@ TEST_F(Zones, ProgressBatchesAndScheduleIndependence) {
   int nonzero = 0;
   for (const auto& z : r.records) {
     nonzero += z.length > 0;
-    if (z.vertex == 4) EXPECT_EQ(z.length, 0.0);  // no edges
+    if (z.vertex == 4) {
+      EXPECT_EQ(z.length, 0.0);  // no edges
+    }
   }
   EXPECT_GT(nonzero, 0);
   // Vertex 0, aligned_194, left arm: feasible (the tool 15 cm in front of the card),
@@ -62,7 +64,9 @@ TEST_F(Zones, ProgressBatchesAndScheduleIndependence) {
   // meet the card's face (1.5 mm): 0.15 - 0.015 - 0.0015; the other edges (5 and
   // 4 cm, free, see feasibility_test) are shorter still, so z = 0.04, the shortest.
   for (const auto& z : r.records)
-    if (z.vertex == 0 && z.arm == 0 && z.grasp == 0) EXPECT_NEAR(z.length, 0.04, 1e-12);
+    if (z.vertex == 0 && z.arm == 0 && z.grasp == 0) {
+      EXPECT_NEAR(z.length, 0.04, 1e-12);
+    }
   EXPECT_EQ(progress.back(), std::make_pair(std::size_t(5), std::size_t(5)));
   EXPECT_EQ(progress.size(), 3u);  // batches of 2
 
@@ -111,7 +115,9 @@ TEST(ZoneCut, AZoneIsCutShortByAnObstacleAtAKnownDistance) {
   // Without the wall the same zone is the shorter, free edge.
   const GraspChecker free_checker(b.robot.model, b.robot.X_WR, b.puzzle.scene.world(), set);
   for (const auto& z : computeZones(free_checker, graph, {0}).records)
-    if (z.arm == 0 && z.grasp == 0) EXPECT_NEAR(z.length, 0.03, 1e-12);
+    if (z.arm == 0 && z.grasp == 0) {
+      EXPECT_NEAR(z.length, 0.03, 1e-12);
+    }
 }
 
 TEST_F(Zones, SubsetsAndCancellation) {

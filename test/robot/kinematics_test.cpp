@@ -1,7 +1,8 @@
 // FK against an independent computation, the Jacobian against finite differences.
+#include "regrip/robot/kinematics.hpp"
+
 #include <gtest/gtest.h>
 
-#include "regrip/robot/kinematics.hpp"
 #include "regrip/robot/model.hpp"
 #include "regrip/robot/workspace.hpp"
 #include "test_util.hpp"
@@ -14,7 +15,7 @@ using Eigen::Isometry3d;
 using Eigen::Translation3d;
 using Eigen::Vector3d;
 
-// The PR2 arm written out by hand from shared/DESIGN.md's joint list (shoulder at
+// The PR2 arm written out by hand from docs/robot.md's joint list (shoulder at
 // y = +-0.188 on the torso, lift at +0.1, elbow at +0.4, wrist at +0.321, tool
 // 0.18 beyond the wrist roll), with no code shared with KinematicChain.
 Isometry3d pr2ByHand(const ArmVector& q, double side) {
@@ -90,8 +91,13 @@ TEST_F(Pr2Kinematics, JacobianMatchesFiniteDifferences) {
 TEST(Kinematics, PrismaticJointsAndPaddingColumns) {
   // A 2-joint chain (revolute z, prismatic x): FK by hand, Jacobian columns 2..6 zero.
   ChainJoint r{"r", ChainJointType::kRevolute, Frame(), Vector3d::UnitZ(), -3, 3, false};
-  ChainJoint p{"p", ChainJointType::kPrismatic, Frame(Eigen::Matrix3d::Identity(), Vector3d(0.5, 0, 0)),
-               Vector3d::UnitX(), 0, 1, false};
+  ChainJoint p{"p",
+               ChainJointType::kPrismatic,
+               Frame(Eigen::Matrix3d::Identity(), Vector3d(0.5, 0, 0)),
+               Vector3d::UnitX(),
+               0,
+               1,
+               false};
   const KinematicChain chain({r, p}, Frame(Eigen::Matrix3d::Identity(), Vector3d(0.1, 0, 0)));
   ArmVector q = ArmVector::Zero();
   q[0] = M_PI / 2;

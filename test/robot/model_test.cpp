@@ -1,15 +1,16 @@
 // Loading: the PR2-class robot, a ROS-style URDF with package:// meshes, and the
 // error paths (InputError naming the file and field; exit status 2 from the CLI).
-#include <gtest/gtest.h>
+#include "regrip/robot/model.hpp"
 
-#include <cstdlib>
-#include <fstream>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <fstream>
+
 #include "regrip/core/error.hpp"
 #include "regrip/robot/collision.hpp"
-#include "regrip/robot/model.hpp"
 #include "regrip/robot/workspace.hpp"
 #include "test_util.hpp"
 
@@ -46,8 +47,8 @@ TEST(Model, AllowedCollisionsAreDerivedAndDocumentedByReason) {
   const int forearm = m->linkIndex("l_forearm_link"), r_upper = m->linkIndex("r_upper_arm_link");
   const int torso = m->linkIndex("torso_lift_link"), base = m->linkIndex("base_link");
   const int palm = m->linkIndex("l_gripper_palm_link");
-  EXPECT_TRUE(m->isAllowed(upper, elbow));   // adjacent
-  EXPECT_TRUE(m->isAllowed(torso, base));    // rigid
+  EXPECT_TRUE(m->isAllowed(upper, elbow));     // adjacent
+  EXPECT_TRUE(m->isAllowed(torso, base));      // rigid
   EXPECT_FALSE(m->isAllowed(upper, forearm));  // two joints apart: checked
   EXPECT_FALSE(m->isAllowed(upper, r_upper));  // the other arm: checked
   EXPECT_FALSE(m->isAllowed(palm, torso));
@@ -151,8 +152,9 @@ class BrokenPuzzle : public ::testing::Test {
     return {std::istreambuf_iterator<char>(in), {}};
   }
   void writeRobotYaml(const std::string& urdf) {
-    std::ofstream(dir_ / "robot.yaml") << "format: regrip-robot/1\nrobot: pr2_arms\nurdf: " << urdf
-                                       << "\ngroups: groups.yaml\nbase_pose: {p: [0, 0.55, -0.69], rpy: [0, 0, -1.5707963]}\n";
+    std::ofstream(dir_ / "robot.yaml")
+        << "format: regrip-robot/1\nrobot: pr2_arms\nurdf: " << urdf
+        << "\ngroups: groups.yaml\nbase_pose: {p: [0, 0.55, -0.69], rpy: [0, 0, -1.5707963]}\n";
   }
   fs::path dir_;
 };
@@ -167,8 +169,9 @@ TEST_F(BrokenPuzzle, MalformedUrdfExitsWithStatus2) {
 TEST_F(BrokenPuzzle, MalformedGroupsFileExitsWithStatus2) {
   fs::copy_file(test::pr2Urdf(), dir_ / "pr2_arms.urdf");
   writeRobotYaml("pr2_arms.urdf");
-  std::ofstream(dir_ / "groups.yaml") << "format: regrip-groups/1\narms:\n  - name: left\n    base_link: torso_lift_link\n"
-                                         "    tip_link: l_gripper_tool_frame\n    home: [1, 2]\n";
+  std::ofstream(dir_ / "groups.yaml")
+      << "format: regrip-groups/1\narms:\n  - name: left\n    base_link: torso_lift_link\n"
+         "    tip_link: l_gripper_tool_frame\n    home: [1, 2]\n";
   EXPECT_EQ(run("grasps check --puzzle " + dir_.string()), 2);
   EXPECT_NE(output().find("arms[0].home"), std::string::npos) << output();
 }

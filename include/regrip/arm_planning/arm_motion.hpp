@@ -1,6 +1,6 @@
 #pragma once
 // Motion planning for one arm in its joint space, the rest of the robot fixed
-// (shared/DESIGN.md "Extraction"; docs/arm_planning.md): the transit of a free arm to
+// (docs/architecture.md, "regrip solve"; docs/arm_planning.md): the transit of a free arm to
 // its pre-grasp, or of a released arm to its rest pose. First the straight joint
 // motion; when that is blocked, an OMPL planner in the arm's joint space; then
 // shortcutting, and every segment of the result re-checked at the resolution.

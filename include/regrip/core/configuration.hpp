@@ -1,6 +1,6 @@
 #pragma once
 // The configuration of the movable object: a rigid pose, position in metres and a
-// unit quaternion, expressed in the fixed object's frame (shared/DESIGN.md,
+// unit quaternion, expressed in the fixed object's frame (docs/architecture.md,
 // "Conventions"). Also used for every other rigid transform in regrip.
 #include <Eigen/Geometry>
 #include <string>
@@ -8,7 +8,7 @@
 namespace regrip {
 
 struct Configuration {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();          ///< position [m]
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();            ///< position [m]
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< orientation, unit norm
 
   Configuration() = default;

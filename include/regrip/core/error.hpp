@@ -1,7 +1,7 @@
 #pragma once
 // Errors. Bad user input (files, fields, values) is an InputError naming the file
 // and the field, so the CLI can print one clear line and exit with status 2
-// (shared/DESIGN.md, "Errors"). Misuse of the API by a developer is a
+// (docs/architecture.md, "Conventions"). Misuse of the API by a developer is a
 // std::logic_error thrown by REGRIP_CHECK with the failed condition.
 #include <stdexcept>
 #include <string>
@@ -12,7 +12,10 @@ namespace regrip {
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::string field, const std::string& what)
-      : std::runtime_error(format(file, field, what)), file_(std::move(file)), field_(std::move(field)), message_(what) {}
+      : std::runtime_error(format(file, field, what)),
+        file_(std::move(file)),
+        field_(std::move(field)),
+        message_(what) {}
 
   const std::string& file() const { return file_; }
   const std::string& field() const { return field_; }
@@ -36,7 +39,7 @@ namespace detail {
 }  // namespace regrip
 
 /// Throws std::logic_error naming the condition when a precondition fails.
-#define REGRIP_CHECK(cond, msg)                                               \
-  do {                                                                        \
+#define REGRIP_CHECK(cond, msg)                                                 \
+  do {                                                                          \
     if (!(cond)) ::regrip::detail::checkFailed(#cond, __FILE__, __LINE__, msg); \
   } while (false)

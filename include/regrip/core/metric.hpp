@@ -1,5 +1,5 @@
 #pragma once
-// The one SE(3) metric of regrip (shared/DESIGN.md, "Metric"):
+// The one SE(3) metric of regrip (docs/architecture.md, "Conventions"):
 //   d(a, b) = |p_a - p_b| + L * angle(R_a^-1 R_b)
 // with L a characteristic length of the movable object (its radius), in metres.
 // When the object's frame origin is at its centre and every point of the object

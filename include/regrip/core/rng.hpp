@@ -13,12 +13,12 @@ class Rng {
  public:
   explicit Rng(std::uint64_t seed) : engine_(seed) {}
   std::uint64_t next() { return engine_(); }
-  double uniform01();                       ///< in [0, 1)
-  double uniform(double lo, double hi);     ///< in [lo, hi)
-  int uniformInt(int lo, int hi);           ///< in [lo, hi], inclusive
-  double gaussian();                        ///< standard normal (Box-Muller)
-  Eigen::Vector3d unitVector();             ///< uniform on the sphere
-  Eigen::Quaterniond unitQuaternion();      ///< uniform on SO(3) (Shoemake)
+  double uniform01();                    ///< in [0, 1)
+  double uniform(double lo, double hi);  ///< in [lo, hi)
+  int uniformInt(int lo, int hi);        ///< in [lo, hi], inclusive
+  double gaussian();                     ///< standard normal (Box-Muller)
+  Eigen::Vector3d unitVector();          ///< uniform on the sphere
+  Eigen::Quaterniond unitQuaternion();   ///< uniform on SO(3) (Shoemake)
   /// Uniform position in the box [lo, hi] and uniform orientation.
   Configuration configuration(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
   /// A derived, independent seed (for per-run or per-thread generators).

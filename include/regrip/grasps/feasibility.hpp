@@ -14,7 +14,7 @@
 // (moveit_msgs/Grasp's pre_grasp_approach and post_grasp_retreat).
 //
 // A GraspChecker is immutable and shared by all threads; each thread has its own
-// GraspWorkspace (STYLE.md 4).
+// GraspWorkspace (docs/architecture.md, "Conventions").
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -43,11 +43,11 @@ struct FeasibilityParams {
 
 /// Why following a path stopped (or why a grasp is infeasible at a pose).
 enum class Stop {
-  kEndOfPath,  ///< followed to the end
-  kLimit,      ///< reached the requested maximum distance
-  kNoIk,       ///< no IK solution at the next state
-  kCollision,  ///< the robot collides at the next state (see `hit`)
-  kIkJump,     ///< an IK solution exists at the next state, but not within the joint-step bound
+  kEndOfPath,   ///< followed to the end
+  kLimit,       ///< reached the requested maximum distance
+  kNoIk,        ///< no IK solution at the next state
+  kCollision,   ///< the robot collides at the next state (see `hit`)
+  kIkJump,      ///< an IK solution exists at the next state, but not within the joint-step bound
   kOutOfReach,  ///< no IK solution, proven cheaply: the tool target is beyond the arm's reach
 };
 const char* toString(Stop s);

@@ -29,7 +29,7 @@ struct Grasp {
   double opening = 0;             ///< grasp_posture: finger opening on the object [m]
   double pre_grasp_opening = 0;   ///< pre_grasp_posture: finger opening while approaching [m]
   GripperTranslation pre_grasp_approach, post_grasp_retreat;
-  double quality = 1.0;           ///< grasp_quality, for reports only
+  double quality = 1.0;  ///< grasp_quality, for reports only
 
   bool forArm(const std::string& arm) const;
 };

@@ -19,9 +19,9 @@
 namespace regrip::grasps {
 
 struct ZoneParams {
-  int threads = 0;          ///< worker threads; 0: all cores
-  int batch_vertices = 8;   ///< vertices per batch (progress and cancellation granularity)
-  std::uint64_t seed = 1;   ///< base seed of the per-task generators
+  int threads = 0;         ///< worker threads; 0: all cores
+  int batch_vertices = 8;  ///< vertices per batch (progress and cancellation granularity)
+  std::uint64_t seed = 1;  ///< base seed of the per-task generators
   /// @throws std::logic_error on a negative thread count or a non-positive batch.
   void validate() const;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// The plan (shared/DESIGN.md, "Layers": plan; docs/formats.md, "Plan"): a timed
+// The plan (docs/architecture.md, "Layers": plan; docs/formats.md, "Plan"): a timed
 // trajectory of every actuated joint of the robot (both arms and grippers), after
 // trajectory_msgs/JointTrajectory (`joint_names`, `points` with `positions` and
 // `time_from_start`), with the object's pose and who holds it (which arms, with
@@ -23,7 +23,7 @@ namespace regrip::plan {
 
 inline constexpr const char* kPlanFormat = "regrip-plan/1";
 
-/// What a stretch of the plan does (DESIGN.md, "Extraction").
+/// What a stretch of the plan does (docs/architecture.md, "regrip solve").
 enum class SegmentLabel { kTransit, kApproach, kGrasp, kTransfer, kHandoff, kRelease, kRetreat, kPark };
 const char* toString(SegmentLabel label);
 /// "transit", ...; std::nullopt for an unknown name.

@@ -1,5 +1,5 @@
 #pragma once
-// The independent plan validator (issue 9 item 5; shared/DESIGN.md, "Validator
+// The independent plan validator (docs/architecture.md, "regrip solve"; "Validator
 // independence"). It re-derives everything from the plan, the robot model's forward
 // kinematics and the collision world's bodies, calling FCL directly: it never uses
 // the search's feasibility code or RobotCollisionChecker, so a bug there cannot hide

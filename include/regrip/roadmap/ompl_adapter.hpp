@@ -1,7 +1,7 @@
 #pragma once
 // A thin adapter between regrip's object level and OMPL 1.5: the SE(3) state
 // space of the movable object, weighted so OMPL's distance is our Metric, with
-// our state and motion validity. OMPL's shared pointers stay in here (STYLE.md).
+// our state and motion validity. OMPL's shared pointers stay in here (docs/architecture.md, "Conventions").
 // Planner names, budgets and seeding are the ompl_support layer's, for every
 // state space (docs/architecture.md).
 #include <atomic>

@@ -37,7 +37,7 @@ class ValidConfigurationSampler {
   std::optional<Configuration> next();
 
  private:
-  struct Impl;  // OMPL's shared pointers stay in the .cpp (STYLE.md)
+  struct Impl;  // OMPL's shared pointers stay in the .cpp (docs/architecture.md, "Conventions")
   std::unique_ptr<Impl> impl_;
 };
 

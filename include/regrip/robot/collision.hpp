@@ -1,6 +1,6 @@
 #pragma once
 // Robot collision (paper section III-B: "the arm should not collide with
-// obstacles"; shared/DESIGN.md: fixed object, obstacles, the other arm, the object
+// obstacles"; docs/robot.md: fixed object, obstacles, the other arm, the object
 // except at the grasp contact). Checks the robot, posed in a Workspace, against
 //   - itself: every link pair not on the model's allowed-collision list,
 //   - the environment: the fixed bodies of a collision::CollisionWorld (fixed

@@ -1,5 +1,5 @@
 #pragma once
-// Inverse kinematics, our own (shared/DESIGN.md: KDL's LMA breaks next to OMPL,
+// Inverse kinematics, our own (KDL's LMA breaks next to OMPL,
 // and is slow): Levenberg-Marquardt on the 6x7 geometric Jacobian with adaptive
 // damping, every step clamped into the joint limits, random restarts from a seeded
 // Rng, an iteration and an attempt budget (deterministic: the same seed gives the

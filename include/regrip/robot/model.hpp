@@ -2,7 +2,7 @@
 // The robot model: a kinematic tree read from URDF (urdfdom), its collision
 // bodies, and its arms as named in a groups file (docs/robot.md). Immutable once
 // loaded and shared read-only as shared_ptr<const RobotModel>; everything a query
-// changes lives in a Workspace (workspace.hpp), one per thread (STYLE.md 4).
+// changes lives in a Workspace (workspace.hpp), one per thread (docs/architecture.md, "Conventions").
 //
 // The joint vector ("variables") holds one value per actuated URDF joint
 // (revolute, continuous, prismatic) that is not a mimic joint, in URDF order of
@@ -32,17 +32,17 @@ enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
 struct Joint {
   std::string name;
   JointType type = JointType::kFixed;
-  int parent = -1;  ///< parent link index
-  int child = -1;   ///< child link index
-  Configuration X_PJ;                                ///< joint frame in the parent link's frame (URDF origin)
+  int parent = -1;                                  ///< parent link index
+  int child = -1;                                   ///< child link index
+  Configuration X_PJ;                               ///< joint frame in the parent link's frame (URDF origin)
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit, in the joint frame
-  double lower = 0, upper = 0;                       ///< [rad] or [m]; continuous: -inf, +inf
+  double lower = 0, upper = 0;                      ///< [rad] or [m]; continuous: -inf, +inf
   /// Speed limit from URDF <limit velocity=...> [rad/s] or [m/s]; +inf when the joint
   /// has no <limit> element (a continuous joint may omit it) or is fixed.
   double velocity = std::numeric_limits<double>::infinity();
-  int variable = -1;                                 ///< index in the joint vector; -1 when fixed or mimic
-  int mimic = -1;                                    ///< variable this joint mimics, or -1
-  double mimic_multiplier = 1, mimic_offset = 0;     ///< value = multiplier * q[mimic] + offset
+  int variable = -1;                              ///< index in the joint vector; -1 when fixed or mimic
+  int mimic = -1;                                 ///< variable this joint mimics, or -1
+  double mimic_multiplier = 1, mimic_offset = 0;  ///< value = multiplier * q[mimic] + offset
 };
 
 /// One URDF <collision> element: a primitive or a mesh, in its link's frame.

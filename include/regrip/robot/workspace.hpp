@@ -1,7 +1,7 @@
 #pragma once
 // Per-thread state of the robot: the joint vector and every link's pose in the
 // world, filled by updateKinematics. One Workspace per thread; the model is
-// shared read-only (STYLE.md 4).
+// shared read-only (docs/architecture.md, "Conventions").
 #include <Eigen/Core>
 #include <vector>
 
@@ -13,8 +13,8 @@ namespace regrip::robot {
 struct Workspace {
   explicit Workspace(const RobotModel& model);
 
-  Eigen::VectorXd q;              ///< the joint vector (RobotModel's variables)
-  std::vector<Frame> X_WL;        ///< pose of every link in the world, after updateKinematics
+  Eigen::VectorXd q;                      ///< the joint vector (RobotModel's variables)
+  std::vector<Frame> X_WL;                ///< pose of every link in the world, after updateKinematics
   std::vector<Eigen::Vector3d> sphere_W;  ///< centre of each link's bounding sphere in the world
 };
 

@@ -165,7 +165,7 @@ void screenshot(const fs::path& page, const fs::path& png, const ScreenshotParam
   const fs::path tmp_png = fs::absolute(siblingTempPath(png, ".tmp.png"));
   const std::string url = "file://" + percentEncode(fs::absolute(page).lexically_normal().string(), true) +
                           "#at=" + percentEncode(params.at, false);
-  // The flags the machine needs (shared/machines: no network, no first-run work,
+  // The flags the machine needs (this machine has no network: no first-run work,
   // software GL) and a fresh profile each time.
   const std::vector<std::string> argv{
       chromium.string(),
