@@ -22,17 +22,19 @@ build: deps $(BUILD)/CMakeCache.txt
 
 STORE      ?= $(BUILD)/ring_card.db
 
-# The main job on the bundled puzzle: check it, grow the roadmap once (paper
-# Algorithm 1, from the operator queries), plan `change` at the object level and
-# write a page that shows it.
+# The main job on the bundled puzzle: check it, grow the roadmap (paper Algorithm 1,
+# from the operator queries) and compute the grasp zones once, solve `change` for the
+# robot end to end (object path, grasp sequence with hand-offs, arm motions), check
+# the plan with the independent validator and write a page that plays it.
 demo: build
 	$(REGRIP) scene check
 	@test -f $(STORE) || $(REGRIP) roadmap build --store $(STORE)
+	$(REGRIP) zones build --store $(STORE)
 	$(REGRIP) roadmap info --store $(STORE)
-	$(REGRIP) plan object --store $(STORE) --problem change
-	$(REGRIP) plan object --store $(STORE) --problem change --json > $(BUILD)/change_path.json
-	$(REGRIP) view --store $(STORE) --path $(BUILD)/change_path.json -o $(BUILD)/change.html
-	@echo "object path of 'change': $(BUILD)/change_path.json; open $(BUILD)/change.html in a browser to watch it"
+	$(REGRIP) solve --store $(STORE) --problem change -o $(BUILD)/change_plan.json
+	$(REGRIP) plan validate $(BUILD)/change_plan.json
+	$(REGRIP) view --plan $(BUILD)/change_plan.json -o $(BUILD)/change.html
+	@echo "plan of 'change': $(BUILD)/change_plan.json; open $(BUILD)/change.html in a browser to watch it"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

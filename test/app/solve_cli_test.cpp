@@ -12,6 +12,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "regrip/roadmap/store.hpp"
 #include "regrip/scene/scene.hpp"
 
 namespace {
@@ -95,6 +96,28 @@ TEST_F(SolveCli, AnUnreachableProblemEndsWithStatusOneAndAReason) {
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("not solved:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("out of reach"), std::string::npos) << r.out;  // the reason names why grasps failed
+}
+
+// Learned costs (vertex and edge) in a store: how many are non-zero.
+int nonzeroCosts(const fs::path& store) {
+  const auto costs = regrip::roadmap::RoadmapStore::openForReading(store).loadCosts();
+  int n = 0;
+  for (double c : costs.vertex) n += c > 0;
+  for (double c : costs.edge) n += c > 0;
+  return n;
+}
+
+TEST_F(SolveCli, CostsLearnedInAQueryPersistOnlyWithLearn) {
+  // change_obstacle: the block invalidates roadmap edges, so the query bumps costs.
+  const fs::path cache = dir_ / "cache";
+  auto r = run(cache, "solve --problem change_obstacle --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  const fs::path store = j["store"].get<std::string>();
+  EXPECT_EQ(nonzeroCosts(store), 0);  // nothing kept without --learn
+  r = run(cache, "solve --problem change_obstacle --learn");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_GT(nonzeroCosts(store), 0);
 }
 
 TEST_F(SolveCli, BadInputIsStatusTwoNamingTheField) {
