@@ -53,12 +53,12 @@ add_test(NAME layering
 # The viewer (docs/viewer.md; Node's built-in runner): viewer.fixtures writes a small
 # store, a path and the pages; viewer.browser drives them in headless Chromium;
 # viewer.cli checks the command's errors, written files and --png; viewer.robot the
-# robot's bodies and the grasp zones on the roadmap; viewer.plan a two-arm plan played.
+# robot's bodies and the grasp zones on the roadmap; viewer.plan a two-arm plan played; viewer.solved_plan a plan of `regrip solve`.
 set(viewer_test_env REGRIP_BINARY=$<TARGET_FILE:regrip> REGRIP_VIEWER_FIXTURES=${CMAKE_BINARY_DIR}/test/viewer)
 add_test(NAME viewer.fixtures
          COMMAND ${CMAKE_COMMAND} -E env ${viewer_test_env} ${REGRIP_NODE} ${REGRIP_TEST_DIR}/viewer/make_fixtures.mjs)
 set_tests_properties(viewer.fixtures PROPERTIES FIXTURES_SETUP viewer_pages TIMEOUT 300)
-foreach(t browser cli robot plan)
+foreach(t browser cli robot plan solved_plan)
   add_test(NAME viewer.${t}
            COMMAND ${CMAKE_COMMAND} -E env ${viewer_test_env} ${REGRIP_NODE} --test ${REGRIP_TEST_DIR}/viewer/${t}.test.mjs)
   set_tests_properties(viewer.${t} PROPERTIES FIXTURES_REQUIRED viewer_pages TIMEOUT 180)

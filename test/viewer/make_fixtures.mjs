@@ -138,8 +138,15 @@ const planPage = join(out, 'change_plan.html');
 regripOk(['view', '--plan', planFile, '-o', planPage]);
 pages.push({ name: 'change_plan', html: planPage, problem: 'change', plan: planFile });
 
+// 6. A plan `regrip solve` finds for `flip` on the store (hand-offs included), and its page.
+const solvedFile = join(out, 'flip_plan.json');
+regripOk(['solve', '--store', store, '--problem', 'flip', '-o', solvedFile], { timeout: 170000 });
+const solvedPage = join(out, 'flip_plan.html');
+regripOk(['view', '--plan', solvedFile, '-o', solvedPage]);
+pages.push({ name: 'flip_plan', html: solvedPage, problem: 'flip', plan: solvedFile });
+
 writeFileSync(
   join(out, 'fixtures.json'),
-  JSON.stringify({ pages, animated: 'change_full', plan: 'change_plan', path_source: pathSource }, null, 2),
+  JSON.stringify({ pages, animated: 'change_full', plan: 'change_plan', solved: 'flip_plan', path_source: pathSource }, null, 2),
 );
 console.log(`viewer fixtures in ${out}: ${pages.length} pages, path from ${pathSource}`);
