@@ -1,5 +1,5 @@
-// regrip bench ompl: how hard is the object-only puzzle for OMPL's planners?
-// (paper section IV-B: "several minutes of searching did not provide solutions")
+// regrip bench ompl | object (bench solve: cmd_bench_solve.cpp): how hard is the object-only puzzle for OMPL's
+// planners? (paper section IV-B: "several minutes of searching did not provide solutions")
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -260,6 +260,7 @@ void addBenchCommands(CLI::App& app) {
   obj->add_flag("--json", ob.json, "print the table as JSON: one object per problem and planner");
   obj->callback([] { benchObject(ob); });
   addRobotBenchCommands(*b);
+  addSolveBenchCommands(*b);
 }
 
 }  // namespace regrip::app

@@ -25,17 +25,6 @@ struct SolveOptions {
   int threads = 1, max_paths = 8;
 };
 
-int parseM(const std::string& m) {
-  if (m == "all") return 0;
-  try {
-    std::size_t used = 0;
-    const int v = std::stoi(m, &used);
-    if (used == m.size() && v >= 1) return v;
-  } catch (const std::exception&) {
-  }
-  throw InputError("", "--m", "must be a positive number of grasps or 'all' (got '" + m + "')");
-}
-
 nlohmann::json attemptsJson(const manipulation::SolveResult& r) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& p : r.outcome.attempts) {
@@ -60,7 +49,7 @@ nlohmann::json attemptsJson(const manipulation::SolveResult& r) {
 
 int solveCommand(const SolveOptions& o) {
   manipulation::SolveParams params;
-  params.loop.search.m = parseM(o.m);
+  params.loop.search.m = parseMOption(o.m);
   if (o.evaluation == "lockstep")
     params.loop.search.evaluation = manipulation::Evaluation::kLockstep;
   else if (o.evaluation != "sequential")
@@ -134,6 +123,17 @@ int solveCommand(const SolveOptions& o) {
 }
 
 }  // namespace
+
+int parseMOption(const std::string& m) {
+  if (m == "all") return 0;
+  try {
+    std::size_t used = 0;
+    const int v = std::stoi(m, &used);
+    if (used == m.size() && v >= 1) return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError("", "--m", "must be a positive number of grasps or 'all' (got '" + m + "')");
+}
 
 void addSolveCommands(CLI::App& app) {
   static SolveOptions o;
