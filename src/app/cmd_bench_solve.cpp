@@ -95,6 +95,7 @@ void benchSolve(const BenchSolveOptions& o) {
   base.validate();
 
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
+  for (const auto& name : o.problems) scene::validateProblem(pz, pz.problems.get(name));  // bad input before any run
   const grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz);
   std::filesystem::path file = o.store;
   if (file.empty()) {
@@ -133,7 +134,6 @@ void benchSolve(const BenchSolveOptions& o) {
         "grasp select s", "extraction s", "switches", "tested", "dead", "paths", "verify s", "overhead");
   for (const auto& name : o.problems) {
     const scene::Problem& problem = pz.problems.get(name);
-    scene::validateProblem(pz, problem);
     // The verification's model sees what the search's did: the scene with the
     // problem's obstacles (solve.cpp, RobotQueryWorld).
     const object_planning::ProblemWorlds worlds(pz, problem);
