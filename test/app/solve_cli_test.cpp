@@ -130,6 +130,13 @@ TEST_F(SolveCli, BadInputIsStatusTwoNamingTheField) {
   r = run(dir_ / "cache", "solve --problem change --store " + (dir_ / "missing.db").string());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("missing.db"), std::string::npos) << r.out;
+  // A store grown but without zones: refused, naming the store and the zones.
+  const auto store = (dir_ / "nozones.db").string();
+  ASSERT_EQ(run(dir_ / "cache", "roadmap build --store " + store).status, 0);
+  r = run(dir_ / "cache", "solve --problem change --store " + store);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("nozones.db: field 'zones'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("regrip zones build"), std::string::npos) << r.out;
   r = run(dir_ / "cache", "solve --problem change --time -1");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("time"), std::string::npos) << r.out;
