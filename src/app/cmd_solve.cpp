@@ -22,7 +22,7 @@ struct SolveOptions {
   bool learn = false, json = false;
   std::uint64_t seed = 1;
   double time_s = 120;
-  int threads = 1, max_paths = 8;
+  int threads = 1, max_paths = 8, parallel_paths = 1;
 };
 
 nlohmann::json attemptsJson(const manipulation::SolveResult& r) {
@@ -57,6 +57,7 @@ int solveCommand(const SolveOptions& o) {
   params.loop.search.threads = o.threads;
   params.loop.time_budget_s = o.time_s;
   params.loop.max_object_paths = o.max_paths;
+  params.loop.parallel_paths = o.parallel_paths;
   params.model.seed = o.seed;
   params.validate();
 
@@ -150,6 +151,8 @@ void addSolveCommands(CLI::App& app) {
   s->add_option("--seed", o.seed, "seed of every random choice (IK restarts, arm planning)")->capture_default_str();
   s->add_option("--time", o.time_s, "time budget of the query [s]")->capture_default_str();
   s->add_option("--max-paths", o.max_paths, "object paths tried before giving up")->capture_default_str();
+  s->add_option("--parallel-paths", o.parallel_paths, "object paths searched at once (the planner's and alternatives)")
+      ->capture_default_str();
   s->add_option("--threads", o.threads, "threads for the candidates of a selection (0: all cores)")
       ->capture_default_str();
   s->add_option("--evaluation", o.evaluation, "candidate evaluation: sequential or lockstep")->capture_default_str();

@@ -1,5 +1,7 @@
 #include "regrip/manipulation/query_loop.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 
 #include "regrip/core/error.hpp"
@@ -26,6 +28,7 @@ void QueryLoopParams::validate() const {
   if (!(time_budget_s > 0) || !std::isfinite(time_budget_s))
     throw InputError("", "time_budget_s", "must be a positive number");
   if (unbump_points < 0) throw InputError("", "unbump_points", "must be >= 0");
+  if (parallel_paths < 1) throw InputError("", "parallel_paths", "must be at least 1");
 }
 
 namespace {
@@ -46,8 +49,14 @@ std::string verdictSummary(const std::array<int, kGraspVerdicts>& v) {
 }
 
 /// Searches and extracts on one path until solved or out of dead ends.
+/// A search already made (a parallel round): its result, its time, and where its dead ends are.
+struct FirstSearch {
+  SearchResult result;
+  double seconds = 0;
+};
+
 PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& path, const QueryLoopParams& params,
-                          std::vector<Hold>& holds, std::string& why) {
+                          std::vector<Hold>& holds, std::string& why, FirstSearch* first = nullptr) {
   PathAttempt att;
   SearchModel& model = world.searchModel(path);
   att.length = model.pathLength();
@@ -57,8 +66,15 @@ PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& p
     SearchParams sp = params.search;
     sp.max_dead_ends = params.search.max_dead_ends - att.dead_ends;
     double t = world.elapsed();
-    SearchResult r = searchGraspSequence(model, sp, bump);
-    att.search_s += world.elapsed() - t;
+    SearchResult r;
+    if (first) {  // searched already, its dead ends bumped by the caller
+      r = std::move(first->result);
+      att.search_s += first->seconds;
+      first = nullptr;
+    } else {
+      r = searchGraspSequence(model, sp, bump);
+      att.search_s += world.elapsed() - t;
+    }
     ++att.searches;
     att.search = r.status;
     att.grasps_tested += r.stats.grasps_tested;
@@ -71,7 +87,7 @@ PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& p
       return att;
     }
     t = world.elapsed();
-    const ExtractOutcome ex = world.extract(r.holds);
+    const ExtractOutcome ex = world.extract(path, r.holds);
     att.extraction_s += world.elapsed() - t;
     if (ex.ok) {
       att.solved = true;
@@ -87,7 +103,7 @@ PathAttempt followOnePath(QueryWorld& world, const std::vector<Configuration>& p
     ++att.dead_ends;
     world.bump(path, h.from, +1.0);
     att.dead_end_at.push_back(h.from);
-    world.exclude(h.arm, h.grasp, h.from);
+    world.exclude(path, h.arm, h.grasp, h.from);
     why = "plan extraction: " + ex.why;
   }
   return att;
@@ -108,7 +124,6 @@ QueryOutcome runQuery(QueryWorld& world, const QueryLoopParams& params) {
     }
     const double t = world.elapsed();
     ObjectPathCandidate cand = world.planObjectPath();
-    const double object_s = world.elapsed() - t;
     if (cand.path.empty()) {
       out.status = k == 0 ? QueryStatus::kNoObjectPath : QueryStatus::kPathsSpent;
       out.reason = "no object path: " + cand.why_none + (k == 0 ? "" : "; before that: " + why);
@@ -123,20 +138,49 @@ QueryOutcome runQuery(QueryWorld& world, const QueryLoopParams& params) {
         return out;
       }
     tried.push_back(cand.path);
-    std::vector<Hold> holds;
-    PathAttempt att = followOnePath(world, cand.path, params, holds, why);
-    att.object_s = object_s;
-    out.attempts.push_back(att);
-    if (att.solved) {
-      // Reward the followed path (III-D): unbumps at evenly spaced points, not
-      // assumed to be roadmap vertices.
-      for (int i = 0; i < params.unbump_points; ++i)
-        world.bump(cand.path, att.length * (i + 0.5) / params.unbump_points, -1.0);
-      out.status = QueryStatus::kSolved;
-      out.holds = std::move(holds);
-      out.path = std::move(cand.path);
-      return out;
+    // This round's paths: the planner's, and (parallel_paths > 1) alternatives to it.
+    std::vector<ObjectPathCandidate> round{std::move(cand)};
+    const int room = std::min(params.parallel_paths, params.max_object_paths - k) - 1;
+    if (room > 0)
+      for (auto& alt : world.planAlternatives(round.front().path, room)) {
+        bool seen = alt.path.empty();
+        for (const auto& t : tried) seen = seen || samePath(t, alt.path);
+        if (seen) continue;
+        tried.push_back(alt.path);
+        round.push_back(std::move(alt));
+      }
+    const double round_object_s = world.elapsed() - t;
+    std::vector<FirstSearch> first(round.size());
+    if (round.size() > 1) {
+      // Searched at once, each on its own model; the dead ends are only recorded
+      // here and bumped below, in path order, so the costs do not depend on the schedule.
+      std::vector<SearchModel*> models;
+      for (const auto& c : round) models.push_back(&world.searchModel(c.path));
+      tbb::parallel_for(std::size_t(0), round.size(), [&](std::size_t i) {
+        const double t0 = world.elapsed();
+        first[i].result = searchGraspSequence(*models[i], params.search);
+        first[i].seconds = world.elapsed() - t0;
+      });
     }
+    for (std::size_t i = 0; i < round.size(); ++i) {
+      if (round.size() > 1)
+        for (double s : first[i].result.dead_ends) world.bump(round[i].path, s, +1.0);
+      std::vector<Hold> holds;
+      PathAttempt att = followOnePath(world, round[i].path, params, holds, why, round.size() > 1 ? &first[i] : nullptr);
+      att.object_s = i == 0 ? round_object_s : 0.0;  // the round's planning, counted once
+      out.attempts.push_back(att);
+      if (att.solved) {
+        // Reward the followed path (III-D): unbumps at evenly spaced points, not
+        // assumed to be roadmap vertices.
+        for (int u = 0; u < params.unbump_points; ++u)
+          world.bump(round[i].path, att.length * (u + 0.5) / params.unbump_points, -1.0);
+        out.status = QueryStatus::kSolved;
+        out.holds = std::move(holds);
+        out.path = std::move(round[i].path);
+        return out;
+      }
+    }
+    k += int(round.size()) - 1;
   }
   out.status = QueryStatus::kPathsSpent;
   out.reason = std::to_string(params.max_object_paths) + " object path(s) tried, none followed; last: " + why;

@@ -1,5 +1,6 @@
 #include "regrip/manipulation/solve.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -39,22 +40,43 @@ class RobotQueryWorld : public QueryWorld {
       return {{}, std::string("the lazy planner found none (") + object_planning::toString(q.plan.status) + ")"};
     return {q.path, ""};
   }
-  SearchModel& searchModel(const std::vector<Configuration>& path) override {
-    model_ = std::make_unique<GraspLayerModel>(checker_, in_.graph, in_.zones, path, params_.model);
-    return *model_;
+  SearchModel& searchModel(const std::vector<Configuration>& path) override { return modelFor(path); }
+  std::vector<ObjectPathCandidate> planAlternatives(const std::vector<Configuration>& first, int count) override {
+    // On a scratch copy of the costs: bumped along every path so far (at the
+    // points a success would unbump, each bump kAlternativeBump times the planner's
+    // height, enough to outweigh a detour of a few path lengths), the lazy planner
+    // looks elsewhere. The learned costs are not touched.
+    constexpr double kAlternativeBump = 8.0;
+    roadmap::LearnedCosts scratch = costs_;
+    std::vector<ObjectPathCandidate> out;
+    std::vector<Configuration> last = first;
+    for (int i = 0; i < count; ++i) {
+      const double L = pathLength(checker_.metric(), last);
+      for (int u = 0; u < params_.loop.unbump_points; ++u)
+        planner_.bump(in_.graph, scratch,
+                      pointAlong(checker_.metric(), last, L * (u + 0.5) / params_.loop.unbump_points),
+                      kAlternativeBump);
+      const auto q = object_planning::runObjectQuery(worlds_, in_.problem, in_.graph, scratch, params_.object, false);
+      if (!q.plan.solved()) break;
+      out.push_back({q.path, ""});
+      last = q.path;
+    }
+    return out;
   }
   void bump(const std::vector<Configuration>& path, double s, double sign) override {
     planner_.bump(in_.graph, costs_, pointAlong(checker_.metric(), path, s), sign);
   }
-  ExtractOutcome extract(const std::vector<Hold>& holds) override {
-    Extraction ex = extractPlan(*model_, holds, params_.extraction);
+  ExtractOutcome extract(const std::vector<Configuration>& path, const std::vector<Hold>& holds) override {
+    Extraction ex = extractPlan(modelFor(path), holds, params_.extraction);
     if (!ex.ok) {
       return {false, ex.failure->hold, ex.failure->why};
     }
     plan_ = std::move(ex.plan);
     return {true, -1, ""};
   }
-  void exclude(int arm, int grasp, double s) override { model_->exclude(arm, grasp, s); }
+  void exclude(const std::vector<Configuration>& path, int arm, int grasp, double s) override {
+    modelFor(path).exclude(arm, grasp, s);
+  }
   double elapsed() const override { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
 
   plan::Plan takePlan() { return std::move(plan_); }
@@ -67,7 +89,19 @@ class RobotQueryWorld : public QueryWorld {
   grasps::GraspChecker checker_;
   object_planning::LazyPlanner planner_;
   Clock::time_point t0_;
-  std::unique_ptr<GraspLayerModel> model_;
+  /// The model of `path`, made on first use (paths are compared exactly: the loop
+  /// passes the very vectors it was given).
+  GraspLayerModel& modelFor(const std::vector<Configuration>& path) {
+    for (const auto& m : models_)
+      if (m->path().size() == path.size() &&
+          std::equal(path.begin(), path.end(), m->path().begin(), [](const Configuration& a, const Configuration& b) {
+            return a.p == b.p && a.q.coeffs() == b.q.coeffs();
+          }))
+        return *m;
+    models_.push_back(std::make_unique<GraspLayerModel>(checker_, in_.graph, in_.zones, path, params_.model));
+    return *models_.back();
+  }
+  std::vector<std::unique_ptr<GraspLayerModel>> models_;
   plan::Plan plan_;
 };
 

@@ -44,14 +44,19 @@ class ScriptedWorld : public QueryWorld {
   void bump(const std::vector<Configuration>& path, double s, double sign) override {
     bumps.push_back({index(path), s, sign});
   }
-  ExtractOutcome extract(const std::vector<Hold>& holds) override {
-    const int k = current();
+  std::vector<ObjectPathCandidate> planAlternatives(const std::vector<Configuration>&, int count) override {
+    std::vector<ObjectPathCandidate> out;
+    for (int i = 0; i < count && paths_planned < int(models.size()); ++i) out.push_back(planObjectPath());
+    return out;
+  }
+  ExtractOutcome extract(const std::vector<Configuration>& path, const std::vector<Hold>& holds) override {
+    const int k = index(path);
     for (int h = 0; h < int(holds.size()); ++h)
       if (extraction_fails.erase({k, h})) return {false, h, "scripted failure"};
     return {true, -1, ""};
   }
-  void exclude(int arm, int grasp, double s) override {
-    models.at(current()).excluded.insert({arm, grasp, std::llround(s * 1e6)});
+  void exclude(const std::vector<Configuration>& path, int arm, int grasp, double s) override {
+    models.at(index(path)).excluded.insert({arm, grasp, std::llround(s * 1e6)});
   }
   double elapsed() const override { return clock; }
 
@@ -134,6 +139,37 @@ TEST(QueryLoop, ExtractionFailuresCountAgainstThePathsDeadEnds) {
   EXPECT_EQ(w.paths_planned, 2);
   EXPECT_FALSE(r.attempts[0].solved);
   EXPECT_TRUE(r.attempts[1].solved);
+}
+
+TEST(QueryLoop, ParallelPathsAreSearchedTogetherAndTakenInOrder) {
+  // Two paths a round: path 0 dead-ends, path 1 is followed. The same holds and
+  // bumps as one path at a time, whatever the schedule; the bumps of path 0 land first.
+  for (int run = 0; run < 3; ++run) {
+    ScriptedWorld w;
+    w.models = {deadEndPath(), twoHoldPath(), twoHoldPath()};
+    QueryLoopParams p = params();
+    p.parallel_paths = 2;
+    const auto r = runQuery(w, p);
+    ASSERT_TRUE(r.solved()) << r.reason;
+    EXPECT_EQ(w.paths_planned, 2);  // one round: the planner's path and one alternative
+    ASSERT_EQ(r.attempts.size(), 2u);
+    EXPECT_EQ(r.attempts[0].dead_ends, 5);
+    EXPECT_TRUE(r.attempts[1].solved);
+    ASSERT_EQ(r.holds.size(), 2u);
+    EXPECT_EQ(ScriptedWorld::index(r.path), 1);
+    const auto b0 = w.bumpsOn(0, +1.0);
+    ASSERT_EQ(b0.size(), 5u);
+    for (int k = 0; k < 5; ++k) EXPECT_NEAR(b0[k], 0.8 - 0.1 * k, 1e-12);
+    EXPECT_EQ(w.bumps.front().path, 0);
+    EXPECT_EQ(w.bumpsOn(1, -1.0), (std::vector<double>{0.125, 0.375, 0.625, 0.875}));
+  }
+  // One path at a time reaches the same sequence.
+  ScriptedWorld one;
+  one.models = {deadEndPath(), twoHoldPath(), twoHoldPath()};
+  const auto s = runQuery(one, params());
+  ASSERT_TRUE(s.solved());
+  EXPECT_EQ(ScriptedWorld::index(s.path), 1);
+  EXPECT_EQ(s.holds.size(), 2u);
 }
 
 TEST(QueryLoop, StopsWhenTheSamePathComesBack) {

@@ -43,14 +43,22 @@ class QueryWorld {
   virtual ~QueryWorld() = default;
   /// The next object path on the current costs (paper III-C).
   virtual ObjectPathCandidate planObjectPath() = 0;
-  /// The search's model on `path`; it lives until the next call.
+  /// The search's model on `path`, one per path, living until the query ends (so
+  /// several paths can be searched at once). Called from the loop's thread only.
   virtual SearchModel& searchModel(const std::vector<Configuration>& path) = 0;
+  /// Up to `count` more object paths besides `first`, each unlike the ones before:
+  /// planned on a scratch copy of the costs bumped along every path before it, so the
+  /// learned costs themselves do not change. Default: none.
+  virtual std::vector<ObjectPathCandidate> planAlternatives(const std::vector<Configuration>& /*first*/,
+                                                            int /*count*/) {
+    return {};
+  }
   /// Cost bump (sign +1) or unbump (-1) at path distance s of `path` (III-C, III-D).
   virtual void bump(const std::vector<Configuration>& path, double s, double sign) = 0;
-  /// Plan extraction for a complete sequence on the current model.
-  virtual ExtractOutcome extract(const std::vector<Hold>& holds) = 0;
-  /// Refuse `grasp` of `arm` at path distance s on the current model from now on.
-  virtual void exclude(int arm, int grasp, double s) = 0;
+  /// Plan extraction for a complete sequence on `path`'s model.
+  virtual ExtractOutcome extract(const std::vector<Configuration>& path, const std::vector<Hold>& holds) = 0;
+  /// Refuse `grasp` of `arm` at path distance s on `path`'s model from now on.
+  virtual void exclude(const std::vector<Configuration>& path, int arm, int grasp, double s) = 0;
   /// Seconds since the query began (the loop's time budget; a fake clock in tests).
   virtual double elapsed() const = 0;
 };
@@ -60,6 +68,12 @@ struct QueryLoopParams {
   int max_object_paths = 8;    ///< object paths tried before giving up
   double time_budget_s = 120;  ///< checked between searches [s]
   int unbump_points = 10;      ///< evenly spaced unbumps along a followed path (III-D)
+  /// Object paths searched at once (beyond the paper, which "did not take that
+  /// approach"): the lazy planner's path and alternatives to it (planAlternatives)
+  /// are searched on threads; then, in that order, each one's dead ends bump the
+  /// costs and the first complete sequence is extracted. 1: one path at a time.
+  /// The result does not depend on the thread schedule.
+  int parallel_paths = 1;
   /// @throws InputError naming the field for an invalid value.
   void validate() const;
 };
