@@ -83,10 +83,7 @@ void benchSolve(const BenchSolveOptions& o) {
   using Clock = std::chrono::steady_clock;
   if (o.runs < 1) throw InputError("", "--runs", "must be at least 1");
   manipulation::SolveParams base;
-  if (o.evaluation == "lockstep")
-    base.loop.search.evaluation = manipulation::Evaluation::kLockstep;
-  else if (o.evaluation != "sequential")
-    throw InputError("", "--evaluation", "must be 'sequential' or 'lockstep'");
+  base.loop.search.evaluation = parseEvaluationOption(o.evaluation);
   base.loop.search.threads = o.threads;
   base.loop.time_budget_s = o.time_s;
   base.loop.max_object_paths = o.max_paths;
@@ -97,19 +94,8 @@ void benchSolve(const BenchSolveOptions& o) {
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
   for (const auto& name : o.problems) scene::validateProblem(pz, pz.problems.get(name));  // bad input before any run
   const grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz);
-  std::filesystem::path file = o.store;
-  if (file.empty()) {
-    // As `regrip solve` does: the puzzle's store in the user cache, built once.
-    file = manipulation::defaultStorePath(pz);
-    InterruptGuard guard;
-    const auto st = manipulation::prepareStore(
-        pz, robot, file, 1, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); },
-        &InterruptGuard::flag());
-    if (st == manipulation::StoreSetupStatus::kCancelled) {
-      std::fprintf(stderr, "interrupted: %s keeps what was built so far; run again to resume\n", file.c_str());
-      std::exit(130);
-    }
-  }
+  // As `regrip solve` does: without --store, the puzzle's store in the user cache, built once.
+  const std::filesystem::path file = solveStoreOrDefault(o.store, pz, robot, 1);
   auto store = roadmap::RoadmapStore::open(file, pz.scene.geometryHash(), false);
   const auto qs = manipulation::loadQueryStore(store, pz, robot);
   const roadmap::LearnedCosts fresh = roadmap::LearnedCosts::zeros(qs.graph);

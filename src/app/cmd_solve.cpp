@@ -50,10 +50,7 @@ nlohmann::json attemptsJson(const manipulation::SolveResult& r) {
 int solveCommand(const SolveOptions& o) {
   manipulation::SolveParams params;
   params.loop.search.m = parseMOption(o.m);
-  if (o.evaluation == "lockstep")
-    params.loop.search.evaluation = manipulation::Evaluation::kLockstep;
-  else if (o.evaluation != "sequential")
-    throw InputError("", "--evaluation", "must be 'sequential' or 'lockstep'");
+  params.loop.search.evaluation = parseEvaluationOption(o.evaluation);
   params.loop.search.threads = o.threads;
   params.loop.time_budget_s = o.time_s;
   params.loop.max_object_paths = o.max_paths;
@@ -65,18 +62,7 @@ int solveCommand(const SolveOptions& o) {
   const scene::Problem& problem = pz.problems.get(o.problem);
   scene::validateProblem(pz, problem);
   const grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz);
-  std::filesystem::path file = o.store;
-  if (file.empty()) {
-    file = manipulation::defaultStorePath(pz);
-    InterruptGuard guard;
-    const auto st = manipulation::prepareStore(
-        pz, robot, file, o.seed, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); },
-        &InterruptGuard::flag());
-    if (st == manipulation::StoreSetupStatus::kCancelled) {
-      std::fprintf(stderr, "interrupted: %s keeps what was built so far; run again to resume\n", file.c_str());
-      return 130;
-    }
-  }
+  const std::filesystem::path file = solveStoreOrDefault(o.store, pz, robot, o.seed);
   auto store = roadmap::RoadmapStore::open(file, pz.scene.geometryHash(), false);
   auto qs = manipulation::loadQueryStore(store, pz, robot);
   ompl_support::seedOmpl(std::uint32_t(o.seed));
@@ -124,6 +110,28 @@ int solveCommand(const SolveOptions& o) {
 }
 
 }  // namespace
+
+manipulation::Evaluation parseEvaluationOption(const std::string& name) {
+  if (name == "lockstep") return manipulation::Evaluation::kLockstep;
+  if (name != "sequential")
+    throw InputError("", "--evaluation", "must be 'sequential' or 'lockstep' (got '" + name + "')");
+  return manipulation::Evaluation::kSequential;
+}
+
+std::filesystem::path solveStoreOrDefault(const std::string& store, const scene::Puzzle& puzzle,
+                                          const grasps::PuzzleRobot& robot, std::uint64_t seed) {
+  if (!store.empty()) return store;
+  const std::filesystem::path file = manipulation::defaultStorePath(puzzle);
+  InterruptGuard guard;
+  const auto st = manipulation::prepareStore(
+      puzzle, robot, file, seed, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); },
+      &InterruptGuard::flag());
+  if (st == manipulation::StoreSetupStatus::kCancelled) {
+    std::fprintf(stderr, "interrupted: %s keeps what was built so far; run again to resume\n", file.c_str());
+    std::exit(130);
+  }
+  return file;
+}
 
 int parseMOption(const std::string& m) {
   if (m == "all") return 0;

@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <string>
 
+#include "regrip/grasps/setup.hpp"
+#include "regrip/manipulation/grasp_sequence.hpp"
+#include "regrip/scene/scene.hpp"
+
 namespace regrip::app {
 
 /// The --puzzle option shared by commands: the puzzle directory, default bundled.
@@ -26,5 +30,12 @@ void addSolveBenchCommands(CLI::App& bench);  // cmd_bench_solve.cpp: bench solv
 /// The --m option of solve and bench solve: a positive number of grasps, or 'all' (0).
 /// @throws InputError for anything else.
 int parseMOption(const std::string& m);
+/// --evaluation: "sequential" or "lockstep". @throws InputError naming --evaluation.
+manipulation::Evaluation parseEvaluationOption(const std::string& name);
+/// --store, or (when empty) the puzzle's store in the user cache, grown and given
+/// zones once with progress on stderr (manipulation::prepareStore); Ctrl-C there
+/// ends the process with status 130, the store keeping what was committed.
+std::filesystem::path solveStoreOrDefault(const std::string& store, const scene::Puzzle& puzzle,
+                                          const grasps::PuzzleRobot& robot, std::uint64_t seed);
 
 }  // namespace regrip::app
