@@ -98,25 +98,16 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
       return checker.collision().check(ws, &X, holders).free;
     };
   };
+  // The joint vector q with one arm's gripper, or chain joints, changed.
   auto withGripper = [&](Eigen::VectorXd q, int arm, double opening) {
-    const robot::Arm& a = robot.arm(arm);
-    if (a.gripper_variable >= 0) {
-      const robot::Joint& j = robot.variableJoint(a.gripper_variable);
-      q[a.gripper_variable] = std::min(std::max(opening * a.joint_per_opening, j.lower), j.upper);
-    }
+    robot::setGripperOpening(robot, arm, opening, q);
     return q;
   };
   auto withArm = [&](Eigen::VectorXd q, int arm, const ArmVector& qa) {
-    const robot::Arm& a = robot.arm(arm);
-    for (std::size_t i = 0; i < a.variables.size(); ++i) q[a.variables[i]] = qa[int(i)];
+    robot::setArm(robot, arm, qa, q);
     return q;
   };
-  auto armOf = [&](const Eigen::VectorXd& q, int arm) {
-    ArmVector qa = ArmVector::Zero();
-    const robot::Arm& a = robot.arm(arm);
-    for (std::size_t i = 0; i < a.variables.size(); ++i) qa[int(i)] = q[a.variables[i]];
-    return qa;
-  };
+  auto armOf = [&](const Eigen::VectorXd& q, int arm) { return robot::getArm(robot, arm, q); };
   auto fail = [&](int i, const std::string& why) {
     out.failure = ExtractionFailure{i, holds[i].arm, holds[i].grasp, holds[i].from, why};
     return out;

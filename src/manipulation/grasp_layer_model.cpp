@@ -94,14 +94,8 @@ std::vector<RankedGrasp> GraspLayerModel::rank(double s, int arm) const {
 Eigen::VectorXd GraspLayerModel::robotWith(const ArmOnPath* holder) const {
   Eigen::VectorXd q = checker_.homeVariables();
   if (!holder) return q;
-  const auto& model = checker_.model();
-  const robot::Arm& a = model.arm(holder->arm);
-  for (std::size_t i = 0; i < a.variables.size(); ++i) q[a.variables[i]] = holder->q[int(i)];
-  if (a.gripper_variable >= 0) {
-    const robot::Joint& j = model.variableJoint(a.gripper_variable);
-    const double v = checker_.grasps().grasps[holder->grasp].opening * a.joint_per_opening;
-    q[a.gripper_variable] = std::min(std::max(v, j.lower), j.upper);
-  }
+  robot::setArm(checker_.model(), holder->arm, holder->q, q);
+  robot::setGripperOpening(checker_.model(), holder->arm, checker_.grasps().grasps[holder->grasp].opening, q);
   return q;
 }
 

@@ -9,23 +9,31 @@ namespace regrip::robot {
 Workspace::Workspace(const RobotModel& model)
     : q(model.defaultVariables()), X_WL(model.links().size()), sphere_W(model.links().size()) {}
 
-void setArm(const RobotModel& model, int arm, const ArmVector& q_arm, Workspace& ws) {
+void setArm(const RobotModel& model, int arm, const ArmVector& q_arm, Eigen::VectorXd& q) {
   const Arm& a = model.arm(arm);
-  for (std::size_t i = 0; i < a.variables.size(); ++i) ws.q[a.variables[i]] = q_arm[int(i)];
+  for (std::size_t i = 0; i < a.variables.size(); ++i) q[a.variables[i]] = q_arm[int(i)];
 }
 
-ArmVector getArm(const RobotModel& model, int arm, const Workspace& ws) {
+ArmVector getArm(const RobotModel& model, int arm, const Eigen::VectorXd& q) {
   const Arm& a = model.arm(arm);
-  ArmVector q = ArmVector::Zero();
-  for (std::size_t i = 0; i < a.variables.size(); ++i) q[int(i)] = ws.q[a.variables[i]];
-  return q;
+  ArmVector q_arm = ArmVector::Zero();
+  for (std::size_t i = 0; i < a.variables.size(); ++i) q_arm[int(i)] = q[a.variables[i]];
+  return q_arm;
 }
 
-void setGripperOpening(const RobotModel& model, int arm, double opening, Workspace& ws) {
+void setGripperOpening(const RobotModel& model, int arm, double opening, Eigen::VectorXd& q) {
   const Arm& a = model.arm(arm);
   if (a.gripper_variable < 0) return;
   const Joint& j = model.variableJoint(a.gripper_variable);
-  ws.q[a.gripper_variable] = std::min(std::max(opening * a.joint_per_opening, j.lower), j.upper);
+  q[a.gripper_variable] = std::min(std::max(opening * a.joint_per_opening, j.lower), j.upper);
+}
+
+void setArm(const RobotModel& model, int arm, const ArmVector& q_arm, Workspace& ws) {
+  setArm(model, arm, q_arm, ws.q);
+}
+ArmVector getArm(const RobotModel& model, int arm, const Workspace& ws) { return getArm(model, arm, ws.q); }
+void setGripperOpening(const RobotModel& model, int arm, double opening, Workspace& ws) {
+  setGripperOpening(model, arm, opening, ws.q);
 }
 
 double jointValue(const RobotModel& model, int j, const Eigen::VectorXd& q) {

@@ -18,6 +18,7 @@ namespace {
 class RingCardRobotSolve : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    if (puzzle_) return;  // one set-up for both suites of this file
     ompl_support::seedOmpl(1);
     puzzle_ = new scene::Puzzle(scene::loadPuzzle(scene::bundledPuzzleDir()));
     robot_ = new grasps::PuzzleRobot(grasps::loadPuzzleRobot(*puzzle_));
@@ -37,6 +38,10 @@ class RingCardRobotSolve : public ::testing::Test {
     delete graph_;
     delete robot_;
     delete puzzle_;
+    zones_ = nullptr;
+    graph_ = nullptr;
+    robot_ = nullptr;
+    puzzle_ = nullptr;
   }
 
   static SolveResult solveProblem(const std::string& name, const SolveParams& params = {}) {
@@ -93,37 +98,18 @@ void expectWellFormed(const plan::Plan& p, const SolveResult& r) {
   EXPECT_GE(r.switches, 1);
 }
 
-TEST_F(RingCardRobotSolve, ChangeIsSolvedAndItsPlanValidates) {
-  const auto r = solveProblem("change");
+class EveryProblem : public RingCardRobotSolve, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(EveryProblem, IsSolvedAndItsPlanValidates) {
+  const auto r = solveProblem(GetParam());
   ASSERT_TRUE(r.solved()) << r.outcome.reason;
   expectWellFormed(r.plan, r);
-  const auto v = validate(r.plan, "change");
+  const auto v = validate(r.plan, GetParam());
   EXPECT_TRUE(v.valid) << v.str();
 }
 
-TEST_F(RingCardRobotSolve, FlipIsSolvedAndItsPlanValidates) {
-  const auto r = solveProblem("flip");
-  ASSERT_TRUE(r.solved()) << r.outcome.reason;
-  expectWellFormed(r.plan, r);
-  const auto v = validate(r.plan, "flip");
-  EXPECT_TRUE(v.valid) << v.str();
-}
-
-TEST_F(RingCardRobotSolve, DhookIsSolvedAndItsPlanValidates) {
-  const auto r = solveProblem("dhook");
-  ASSERT_TRUE(r.solved()) << r.outcome.reason;
-  expectWellFormed(r.plan, r);
-  const auto v = validate(r.plan, "dhook");
-  EXPECT_TRUE(v.valid) << v.str();
-}
-
-TEST_F(RingCardRobotSolve, ChangeWithTheObstacleIsSolvedAndItsPlanValidates) {
-  const auto r = solveProblem("change_obstacle");
-  ASSERT_TRUE(r.solved()) << r.outcome.reason;
-  expectWellFormed(r.plan, r);
-  const auto v = validate(r.plan, "change_obstacle");
-  EXPECT_TRUE(v.valid) << v.str();
-}
+INSTANTIATE_TEST_SUITE_P(RingCard, EveryProblem, ::testing::Values("change", "flip", "dhook", "change_obstacle"),
+                         [](const auto& info) { return std::string(info.param); });
 
 TEST_F(RingCardRobotSolve, MAllAndMEightBothSolveChange) {
   SolveParams all;

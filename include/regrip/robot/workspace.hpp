@@ -18,10 +18,14 @@ struct Workspace {
   std::vector<Eigen::Vector3d> sphere_W;  ///< centre of each link's bounding sphere in the world
 };
 
-/// Writes an arm's chain joints into the joint vector.
+/// Writes an arm's chain joints into a joint vector (RobotModel's variables).
+void setArm(const RobotModel& model, int arm, const ArmVector& q_arm, Eigen::VectorXd& q);
+ArmVector getArm(const RobotModel& model, int arm, const Eigen::VectorXd& q);
+/// Sets the arm's gripper in a joint vector to a finger opening [m] (clamped to its range).
+void setGripperOpening(const RobotModel& model, int arm, double opening, Eigen::VectorXd& q);
+/// The same on a workspace's joint vector.
 void setArm(const RobotModel& model, int arm, const ArmVector& q_arm, Workspace& ws);
 ArmVector getArm(const RobotModel& model, int arm, const Workspace& ws);
-/// Sets the arm's gripper to a finger opening [m] (clamped to its range).
 void setGripperOpening(const RobotModel& model, int arm, double opening, Workspace& ws);
 
 /// Forward kinematics of the whole tree: X_WL of every link, the robot's root
