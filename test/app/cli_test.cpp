@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -127,6 +128,80 @@ TEST_F(Cli, SceneExportWritesObjFiles) {
   std::string s{std::istreambuf_iterator<char>(in), {}};
   for (const char* o : {"o card", "o ridge", "o stand", "o block", "o ring"})
     EXPECT_NE(s.find(o), std::string::npos) << o;
+}
+
+// bench object --perturb: the JSON's schema, counts within [0, N], one record per
+// run, the same queries for the same seed; no timings asserted.
+TEST_F(Cli, BenchObjectPerturbedJsonAndRecords) {
+  const std::string records = (dir_ / "runs.jsonl").string();
+  const std::string args =
+      "bench object --perturb 3 --problem change --problem change_obstacle --seed 4 --json --records " + records;
+  const auto r = run(args + " --planner RRTConnect --planner BiTRRT --ompl-time 0.2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["bench"], "object_perturbed");
+  EXPECT_EQ(j["seed"], 4);
+  EXPECT_DOUBLE_EQ(j["perturbation"]["offset_m"].get<double>(), 0.005);  // the documented defaults
+  EXPECT_DOUBLE_EQ(j["perturbation"]["turn_rad"].get<double>(), 0.35);
+  EXPECT_EQ(j["perturbation"]["body_axis"], nlohmann::json::array({0.0, 0.0, 1.0}));
+  EXPECT_DOUBLE_EQ(j["budget_s"].get<double>(), 0.2);
+  EXPECT_GT(j["roadmap"]["vertices"].get<int>(), 0);
+  ASSERT_EQ(j["queries"].size(), 2u);
+  for (const auto& q : j["queries"]) {
+    EXPECT_EQ(q["pairs"], 3);
+    EXPECT_EQ(q["status"], "complete");
+    EXPECT_EQ(q["start_draws"].get<int>(),
+              3 + q["start_rejected_invalid"].get<int>() + q["start_rejected_motion"].get<int>());
+    EXPECT_EQ(q["goal_draws"].get<int>(),
+              3 + q["goal_rejected_invalid"].get<int>() + q["goal_rejected_motion"].get<int>());
+  }
+  ASSERT_EQ(j["rows"].size(), 6u);  // 2 problems x (ours, RRTConnect, BiTRRT)
+  for (const auto& row : j["rows"]) {
+    EXPECT_EQ(row["runs"], 3) << row;
+    const int solved = row["solved"];
+    EXPECT_GE(solved, 0) << row;
+    EXPECT_LE(solved, 3) << row;
+    EXPECT_DOUBLE_EQ(row["success_rate"].get<double>(), solved / 3.0);
+    for (const char* k : {"problem", "planner", "median_s", "mean_s", "budget_s"}) EXPECT_TRUE(row.contains(k)) << k;
+    if (row["planner"] == "ours") {
+      const int not_joined = row["start_not_connected"].get<int>() + row["goal_not_connected"].get<int>();
+      EXPECT_LE(solved + not_joined, 3) << row;
+      EXPECT_TRUE(row["unperturbed_start_is_vertex"].get<bool>()) << row;  // the operator's chains start there
+    }
+  }
+  // One record per run: 2 problems x 3 pairs x 3 planners.
+  std::ifstream in(records);
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 18u);
+  for (const auto& l : lines) {
+    EXPECT_EQ(l["bench"], "object_perturbed");
+    EXPECT_EQ(l["start"]["p"].size(), 3u);
+    EXPECT_EQ(l["goal"]["q"].size(), 4u);
+  }
+  // The same seed draws the same queries (OMPL left out: --ompl-pairs 0).
+  fs::remove(records);
+  ASSERT_EQ(run(args + " --ompl-pairs 0").status, 0);
+  std::ifstream again(records);
+  std::vector<nlohmann::json> ours;
+  for (std::string line; std::getline(again, line);) ours.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(ours.size(), 6u);
+  for (const auto& o : ours) {
+    const auto first = std::find_if(lines.begin(), lines.end(), [&](const auto& l) {
+      return l["planner"] == "ours" && l["problem"] == o["problem"] && l["pair"] == o["pair"];
+    });
+    ASSERT_NE(first, lines.end());
+    EXPECT_EQ((*first)["start"], o["start"]);
+    EXPECT_EQ((*first)["goal"], o["goal"]);
+  }
+  // Bad perturbations name their option.
+  const auto neg = run("bench object --perturb 2 --offset -0.001");
+  EXPECT_EQ(neg.status, 2);
+  EXPECT_NE(neg.out.find("--offset"), std::string::npos) << neg.out;
+  const auto turn = run("bench object --perturb 2 --turn 4");
+  EXPECT_EQ(turn.status, 2);
+  EXPECT_NE(turn.out.find("--turn"), std::string::npos) << turn.out;
+  EXPECT_EQ(run("bench object --perturb -1").status, 2);
 }
 
 TEST_F(Cli, BuildThenPlanObjectAsJson) {
