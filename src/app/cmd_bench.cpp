@@ -51,17 +51,23 @@ void checkPlannerNames(const std::vector<std::string>& planners) {
       throw InputError("", "--planner", "unknown planner '" + p + "'");
 }
 
+/// The --records file, opened for appending (closed when `file` is empty).
+std::ofstream openRecords(const std::string& file) {
+  std::ofstream rec;
+  if (!file.empty()) {
+    rec.open(file, std::ios::app);
+    if (!rec) throw InputError(file, "", "cannot open the records file for writing");
+  }
+  return rec;
+}
+
 void benchOmpl(const BenchOmplOptions& o) {
   if (!(o.time_s > 0)) throw InputError("", "--time", "must be positive");
   if (o.runs < 1) throw InputError("", "--runs", "must be at least 1");
   checkPlannerNames(o.planners);
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
   roadmap::seedOmpl(o.seed);
-  std::ofstream rec;
-  if (!o.records.empty()) {
-    rec.open(o.records, std::ios::app);
-    if (!rec) throw InputError(o.records, "", "cannot open the records file for writing");
-  }
+  std::ofstream rec = openRecords(o.records);
   nlohmann::json summary = nlohmann::json::array();
   if (!o.json)
     std::printf("%-12s %-16s %5s %7s %11s %17s   (budget %g s a run; unsolved runs count as the budget)\n", "planner",
@@ -248,11 +254,7 @@ void benchPerturbed(const BenchObjectOptions& o) {
   roadmap::seedOmpl(o.seed);
   const BenchRoadmap rm = benchRoadmap(pz, dir, o.store);
   const roadmap::Graph& graph = rm.graph;
-  std::ofstream rec;
-  if (!o.records.empty()) {
-    rec.open(o.records, std::ios::app);
-    if (!rec) throw InputError(o.records, "", "cannot open the records file for writing");
-  }
+  std::ofstream rec = openRecords(o.records);
   const scene::PerturbParams& pp = o.perturbation;
   const double budget = o.ompl_time_s;
   const int ompl_pairs = o.ompl_pairs < 0 ? o.perturb : std::min(o.ompl_pairs, o.perturb);
@@ -395,6 +397,7 @@ void benchPerturbed(const BenchObjectOptions& o) {
 void benchObject(const BenchObjectOptions& o) {
   if (o.perturb < 0) throw InputError("", "--perturb", "must not be negative");
   if (o.perturb > 0) return benchPerturbed(o);
+  if (!o.records.empty()) throw InputError("", "--records", "only with --perturb");
   if (o.runs < 1) throw InputError("", "--runs", "must be at least 1");
   if (o.ompl_runs < 0) throw InputError("", "--ompl-runs", "must be >= 0");
   checkPlannerNames(o.planners);
@@ -474,7 +477,9 @@ void addBenchCommands(CLI::App& app) {
   obj->add_option("--ompl-time", ob.ompl_time_s, "OMPL budget per run [s]")->capture_default_str();
   obj->add_option("--ompl-runs", ob.ompl_runs, "OMPL runs per planner and problem")->capture_default_str();
   obj->add_option("--seed", ob.seed, "seed of OMPL's generator and of the perturbations")->capture_default_str();
-  obj->add_flag("--json", ob.json, "print the table as JSON: one object per problem and planner");
+  obj->add_flag("--json", ob.json,
+                "print the table as JSON: one object per problem and planner (with --perturb: one object, "
+                "docs/formats.md)");
   obj->add_option("--perturb", ob.perturb,
                   "N > 0: N (start, goal) pairs per problem perturbed within their cages instead of the problem's "
                   "own; --runs and --ompl-runs are then unused")

@@ -202,6 +202,7 @@ TEST_F(Cli, BenchObjectPerturbedJsonAndRecords) {
   EXPECT_EQ(turn.status, 2);
   EXPECT_NE(turn.out.find("--turn"), std::string::npos) << turn.out;
   EXPECT_EQ(run("bench object --perturb -1").status, 2);
+  EXPECT_EQ(run("bench object --records " + records).status, 2);  // records are --perturb's
 }
 
 TEST_F(Cli, BuildThenPlanObjectAsJson) {
