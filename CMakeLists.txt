@@ -124,6 +124,9 @@ add_library(regrip::app ALIAS regrip_app)
 target_include_directories(regrip_app PUBLIC ${REGRIP_INCLUDE_DIR} PRIVATE ${REGRIP_APP_INCLUDE_DIR})
 target_link_libraries(regrip_app PUBLIC regrip::manipulation regrip::grasps regrip::object_planning
                                         regrip::arm_planning regrip::plan CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The benchmarks' JSON names the version; `bench table1|table2 --out` runs scripts/plot-bench.
+set_source_files_properties(src/app/bench_report.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "REGRIP_VERSION=\"${PROJECT_VERSION}\";REGRIP_SCRIPTS_DIR=\"${CMAKE_SOURCE_DIR}/scripts\"")
 set_property(GLOBAL PROPERTY REGRIP_LAYER_DEPENDS_app manipulation grasps object_planning arm_planning plan)
 
 add_executable(regrip src/app/main.cpp)

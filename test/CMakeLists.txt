@@ -63,3 +63,10 @@ foreach(t browser cli robot plan solved_plan)
            COMMAND ${CMAKE_COMMAND} -E env ${viewer_test_env} ${REGRIP_NODE} --test ${REGRIP_TEST_DIR}/viewer/${t}.test.mjs)
   set_tests_properties(viewer.${t} PROPERTIES FIXTURES_REQUIRED viewer_pages TIMEOUT 180)
 endforeach()
+
+# scripts/plot-bench (bench table1|table2 --out) on hand-written tables: PNG and SVG
+# made and valid. Debian's python3, which scripts/install-deps gives
+# python3-matplotlib: without it the test fails, it is not skipped.
+add_test(NAME plot_bench COMMAND /usr/bin/python3 ${REGRIP_TEST_DIR}/scripts/plot_bench_test.py
+                                 ${CMAKE_SOURCE_DIR}/scripts/plot-bench ${CMAKE_BINARY_DIR}/test/plot_bench)
+set_tests_properties(plot_bench PROPERTIES TIMEOUT 120)

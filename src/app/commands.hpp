@@ -26,6 +26,7 @@ void addRobotBenchCommands(CLI::App& bench);  // cmd_robot.cpp: bench ik (and ot
 void addViewCommands(CLI::App& app);          // cmd_view.cpp: view
 void addSolveCommands(CLI::App& app);         // cmd_solve.cpp: solve (paper III-D)
 void addSolveBenchCommands(CLI::App& bench);  // cmd_bench_solve.cpp: bench solve (paper Table I)
+void addTableBenchCommands(CLI::App& bench);  // cmd_bench_tables.cpp: bench table1 | table2 (paper Tables I, II)
 
 /// The --m option of solve and bench solve: a positive number of grasps, or 'all' (0).
 /// @throws InputError for anything else.
