@@ -71,7 +71,8 @@ double paperRatio(const std::string& problem) {
   return all && m8 ? all->grasp_selection_s.mean / m8->grasp_selection_s.mean : 0;
 }
 
-std::string table1Markdown(const mp::Table1& t, const nlohmann::json& prov, int runs) {
+std::string table1Markdown(const mp::Table1& t, const std::vector<std::string>& problems, const nlohmann::json& prov,
+                           int runs) {
   std::ostringstream s;
   s << "Paper Table I re-made (`regrip bench table1`): " << runs
     << " runs per problem and mode, each from zero learned costs, run r with seed r. Made " << provenanceLine(prov)
@@ -91,8 +92,9 @@ std::string table1Markdown(const mp::Table1& t, const nlohmann::json& prov, int 
       << (p ? std::to_string(p->switches) : "—") << " | " << fixed(m.grasps_tested.mean, 0) << " |\n";
   }
   s << "\n| problem | grasp selection m = ∞ ÷ m = 8 | paper |\n|---|---|---|\n";
-  for (const auto& [name, r] : t.ratios) {
-    const double pr = paperRatio(name);
+  for (const auto& name : problems) {
+    if (!t.ratios.count(name)) continue;
+    const double r = t.ratios.at(name), pr = paperRatio(name);
     s << "| " << name << " | " << fixed(r, 2) << "× | " << (pr > 0 ? fixed(pr, 2) + "×" : "—") << " |\n";
   }
   s << "\nThe paper's claims on this run:\n\n";
@@ -142,7 +144,7 @@ void benchTable1(const TableOptions& o) {
             {"ratio_all_over_8", ratios},
             {"claims", claimsJson(t.claims)},
             {"records", records}});
-  const std::string md = table1Markdown(t, prov, o.runs);
+  const std::string md = table1Markdown(t, params.problems, prov, o.runs);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -160,8 +162,10 @@ void benchTable1(const TableOptions& o) {
                   ("±" + fixed(m.switches.sd, 1)).c_str(), p ? std::to_string(p->switches).c_str() : "-",
                   m.grasps_tested.mean);
     }
-    for (const auto& [name, r] : t.ratios)
-      std::printf("grasp selection m = all / m = 8: %-8s %.2fx   (paper %.2fx)\n", name.c_str(), r, paperRatio(name));
+    for (const auto& name : params.problems)
+      if (t.ratios.count(name))
+        std::printf("grasp selection m = all / m = 8: %-8s %.2fx   (paper %.2fx)\n", name.c_str(), t.ratios.at(name),
+                    paperRatio(name));
     std::printf("\nThe paper's claims on this run:\n");
     printClaims(std::cout, t.claims, false);
     std::cout.flush();
@@ -217,8 +221,9 @@ std::string table2Markdown(const mp::Table2& t, const mp::Table2Params& params, 
     << provenanceLine(prov) << ". Paper: a 2012 laptop (Intel i5-3210M, 2.5 GHz).\n\n";
   if (!t.scenes.same_ends) s << "Note: " << t.scenes.note << ".\n\n";
   s << "| run | obstacle | solved | puzzle plan per object path [s] | paper | grasp selection [s] | paper | plan "
-       "extraction [s] | paper | switches | paper | path (length; vertices) | costs > 0 (vertices / edges) |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "extraction [s] | paper | switches | paper | grasps tested | path (length; vertices) | costs > 0 (vertices / "
+       "edges) |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < t.runs.size(); ++i) {
     const auto& r = t.runs[i];
     const auto& b = r.result;
@@ -227,8 +232,9 @@ std::string table2Markdown(const mp::Table2& t, const mp::Table2Params& params, 
       << joinTimes(b, 4) << " | " << (p ? paperTimes(*p) : "—") << " | " << fixed(b.grasp_selection_s, 3) << " | "
       << (p ? fixed(p->grasp_selection_s, 2) : "—") << " | " << fixed(b.plan_extraction_s, 3) << " | "
       << (p ? fixed(p->plan_extraction_s, 2) : "—") << " | " << b.switches << " | "
-      << (p ? std::to_string(p->switches) : "—") << " | " << labels[i] << ": " << fixed(b.path_length, 3) << "; "
-      << vertexList(b) << " | " << r.costs_after.vertices_nonzero << " / " << r.costs_after.edges_nonzero << " |\n";
+      << (p ? std::to_string(p->switches) : "—") << " | " << b.grasps_tested << " | " << labels[i] << ": "
+      << fixed(b.path_length, 3) << "; " << vertexList(b) << " | " << r.costs_after.vertices_nonzero << " / "
+      << r.costs_after.edges_nonzero << " |\n";
   }
   s << "\nThe paper's observations on this run:\n\n";
   printClaims(s, t.claims, true);
