@@ -78,18 +78,25 @@ std::string fieldOf(const char* file, const std::string& key) {
 
 }  // namespace
 
+nlohmann::json attemptsJson(const std::vector<mp::PathAttempt>& attempts) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& p : attempts)
+    a.push_back({{"puzzle_plan_s", p.object_s},
+                 {"grasp_selection_s", p.search_s},
+                 {"plan_extraction_s", p.extraction_s},
+                 {"length", p.length},
+                 {"search", mp::toString(p.search)},
+                 {"dead_ends", p.dead_ends},
+                 {"extraction_failures", p.extraction_failures},
+                 {"grasps_tested", p.grasps_tested},
+                 {"switches", p.switches},
+                 {"grasp_checks", verdictsJson(p.verdicts)},
+                 {"dead_end_at", p.dead_end_at},
+                 {"solved", p.solved}});
+  return a;
+}
+
 nlohmann::json runJson(const mp::BenchRun& r) {
-  nlohmann::json attempts = nlohmann::json::array();
-  for (const auto& a : r.attempts)
-    attempts.push_back({{"puzzle_plan_s", a.object_s},
-                        {"grasp_selection_s", a.search_s},
-                        {"plan_extraction_s", a.extraction_s},
-                        {"length", a.length},
-                        {"search", mp::toString(a.search)},
-                        {"dead_ends", a.dead_ends},
-                        {"grasps_tested", a.grasps_tested},
-                        {"switches", a.switches},
-                        {"solved", a.solved}});
   return {{"problem", r.problem},
           {"m", mLabel(r.m)},
           {"run", r.run},
@@ -106,7 +113,7 @@ nlohmann::json runJson(const mp::BenchRun& r) {
           {"grasp_checks", verdictsJson(r.verdicts)},
           {"dead_ends", r.dead_ends},
           {"object_paths_tried", r.attempts.size()},
-          {"attempts", attempts},
+          {"attempts", attemptsJson(r.attempts)},
           {"path_vertices", r.path_vertices},
           {"path_length", r.path_length},
           {"verify_s", r.verify_s},

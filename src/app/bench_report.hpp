@@ -1,8 +1,8 @@
 #pragma once
 // What the manipulation benchmarks (bench solve, table1, table2) share: the
 // store they run on, the JSON of runs and cells (docs/formats.md, "Benchmark
-// records"), the machine and date a table was made on, the --out directory and
-// its plots.
+// records"; the object paths tried also for `regrip solve --json`), the machine
+// and date a table was made on, the --out directory and its plots.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -38,6 +38,8 @@ std::string mLabel(int m);
 std::string meanSdText(const manipulation::MeanSd& s, int digits = 3);
 
 nlohmann::json meanSdJson(const manipulation::MeanSd& s);
+/// Every object path tried, as `regrip solve --json` prints them under `attempts`.
+nlohmann::json attemptsJson(const std::vector<manipulation::PathAttempt>& attempts);
 /// One run as bench solve's record (without `bench`, `evaluation`, `threads`).
 nlohmann::json runJson(const manipulation::BenchRun& r);
 /// A cell's summary as bench solve's --json cell (without `evaluation`, `threads`).

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/bench_report.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "regrip/core/error.hpp"
@@ -24,28 +25,6 @@ struct SolveOptions {
   double time_s = 120;
   int threads = 1, max_paths = 8, parallel_paths = 1;
 };
-
-nlohmann::json attemptsJson(const manipulation::SolveResult& r) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& p : r.outcome.attempts) {
-    nlohmann::json verdicts = nlohmann::json::object();
-    for (int v = 0; v < manipulation::kGraspVerdicts; ++v)
-      if (p.verdicts[v]) verdicts[manipulation::toString(manipulation::GraspVerdict(v))] = p.verdicts[v];
-    a.push_back({{"puzzle_plan_s", p.object_s},
-                 {"grasp_selection_s", p.search_s},
-                 {"plan_extraction_s", p.extraction_s},
-                 {"length", p.length},
-                 {"search", manipulation::toString(p.search)},
-                 {"dead_ends", p.dead_ends},
-                 {"extraction_failures", p.extraction_failures},
-                 {"grasps_tested", p.grasps_tested},
-                 {"switches", p.switches},
-                 {"grasp_checks", verdicts},
-                 {"dead_end_at", p.dead_end_at},
-                 {"solved", p.solved}});
-  }
-  return a;
-}
 
 int solveCommand(const SolveOptions& o) {
   manipulation::SolveParams params;
@@ -90,7 +69,7 @@ int solveCommand(const SolveOptions& o) {
                      {"plan_duration_s", r.plan.points.empty() ? 0.0 : r.plan.points.back().time_from_start},
                      {"plan_file", r.solved() ? o.out : ""},
                      {"learned", o.learn},
-                     {"attempts", attemptsJson(r)}};
+                     {"attempts", attemptsJson(r.outcome.attempts)}};
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("problem %s (m = %s, seed %llu): %s\n", problem.name.c_str(), o.m.c_str(),

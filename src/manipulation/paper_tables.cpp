@@ -244,6 +244,16 @@ std::vector<Claim> table2Claims(const std::vector<Table2Run>& runs, const Table2
   };
   auto solvedAt = [&](int r) { return at(r) && at(r)->result.solved(); };
   auto stages = [](const BenchRun& b) { return b.puzzle_plan_s + b.grasp_selection_s + b.plan_extraction_s; };
+  // Judges runs from..to one by one (`judge` gives the run's verdict and its detail);
+  // a missing or unsolved run leaves the claim undecided.
+  auto eachRun = [&](Claim& c, int from, int to,
+                     const std::function<ClaimStatus(const BenchRun&, std::string&)>& judge) {
+    for (int r = from; r <= to; ++r) {
+      std::string d = "not solved";
+      c.status = fold(c.status, solvedAt(r) ? judge(at(r)->result, d) : ClaimStatus::kUndecided);
+      appendDetail(c, "run " + std::to_string(r) + ": " + d);
+    }
+  };
   const int first = params.obstacle_first, last = params.obstacle_last;
   const std::string before = "runs 1-" + std::to_string(first - 1);
   std::vector<Claim> out;
@@ -296,16 +306,10 @@ std::vector<Claim> table2Claims(const std::vector<Table2Run>& runs, const Table2
       const double t0 = stages(at(first)->result);
       c.status = ClaimStatus::kHolds;
       c.detail = fmt("run %.0f: %.3f s", first, t0);
-      for (int r = first + 1; r <= last; ++r) {
-        if (!solvedAt(r)) {
-          c.status = fold(c.status, ClaimStatus::kUndecided);
-          appendDetail(c, "run " + std::to_string(r) + " not solved");
-          continue;
-        }
-        const double t = stages(at(r)->result);
-        c.status = fold(c.status, t < t0 ? ClaimStatus::kHolds : ClaimStatus::kFails);
-        appendDetail(c, fmt("run %.0f: %.3f s", r, t));
-      }
+      eachRun(c, first + 1, last, [&](const BenchRun& b, std::string& d) {
+        d = fmt("%.3f s", stages(b));
+        return stages(b) < t0 ? ClaimStatus::kHolds : ClaimStatus::kFails;
+      });
     } else {
       c.detail = "run " + std::to_string(first) + " not solved, or no later run with the obstacle";
     }
@@ -322,20 +326,13 @@ std::vector<Claim> table2Claims(const std::vector<Table2Run>& runs, const Table2
       const bool learned = !samePath(at(last)->result, at(1)->result);
       c.status = learned ? ClaimStatus::kHolds : ClaimStatus::kFails;
       if (!learned) c.detail = "run " + std::to_string(last) + " took run 1's path: no detour learned";
-      for (int r = last + 1; r <= after; ++r) {
-        if (!solvedAt(r)) {
-          c.status = fold(c.status, ClaimStatus::kUndecided);
-          appendDetail(c, "run " + std::to_string(r) + " not solved");
-          continue;
-        }
-        const bool kept = samePath(at(r)->result, at(last)->result);
-        const bool reverted = samePath(at(r)->result, at(1)->result);
-        c.status = fold(c.status, kept ? ClaimStatus::kHolds : ClaimStatus::kFails);
-        appendDetail(c, "run " + std::to_string(r) + ": " +
-                            (kept       ? "run " + std::to_string(last) + "'s path"
-                             : reverted ? std::string("run 1's path")
-                                        : std::string("another path")));
-      }
+      eachRun(c, last + 1, after, [&](const BenchRun& b, std::string& d) {
+        const bool kept = samePath(b, at(last)->result);
+        d = kept                         ? "run " + std::to_string(last) + "'s path"
+            : samePath(b, at(1)->result) ? "run 1's path"
+                                         : "another path";
+        return kept ? ClaimStatus::kHolds : ClaimStatus::kFails;
+      });
     } else {
       c.detail = "runs 1 and " + std::to_string(last) + " solved and a run after them needed";
     }

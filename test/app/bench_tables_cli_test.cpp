@@ -4,15 +4,13 @@
 // of 9), the paper's numbers beside ours, and the user's store left without
 // learned costs. No timing is asserted.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/cli_run.hpp"
 #include "regrip/roadmap/store.hpp"
 
 namespace {
@@ -21,14 +19,9 @@ namespace fs = std::filesystem;
 
 /// Runs regrip with XDG_CACHE_HOME=cache; stdout returned, stderr into dir/stderr.txt.
 std::pair<int, std::string> regrip(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "XDG_CACHE_HOME=" + (dir / "cache").string() + " " + REGRIP_BINARY + " " + args + " 2>" +
-                          (dir / "stderr.txt").string();
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), out};
+  const auto r = regrip::test::runCommand("XDG_CACHE_HOME=" + (dir / "cache").string() + " " + REGRIP_BINARY + " " +
+                                          args + " 2>" + (dir / "stderr.txt").string());
+  return {r.status, r.out};
 }
 
 std::string fileText(const fs::path& f) {
@@ -42,12 +35,7 @@ bool isPng(const fs::path& f) { return fileText(f).rfind("\x89PNG\r\n\x1a\n", 0)
 
 class BenchTablesCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("regrip_tables_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = regrip::test::scratchDir("tables"); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "app/cli_run.hpp"
 #include "regrip/roadmap/store.hpp"
 #include "regrip/scene/scene.hpp"
 
@@ -21,27 +22,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-Run run(const std::string& args) {
-  const std::string cmd = std::string(REGRIP_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), out};
+/// out: stdout and stderr together.
+regrip::test::CliRun run(const std::string& args) {
+  return regrip::test::runCommand(std::string(REGRIP_BINARY) + " " + args + " 2>&1");
 }
 
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("regrip_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = regrip::test::scratchDir("cli");
     fs::create_directories(dir_ / "puzzle");
     for (const char* f : {"scene.yaml", "problems.yaml", "queries.yaml"})
       fs::copy(regrip::scene::bundledPuzzleDir() / f, dir_ / "puzzle" / f);

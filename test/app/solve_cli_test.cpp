@@ -12,6 +12,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app/cli_run.hpp"
 #include "regrip/roadmap/store.hpp"
 #include "regrip/scene/scene.hpp"
 
@@ -19,20 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-/// Runs regrip with XDG_CACHE_HOME=cache (each test its own: ctest runs tests in parallel).
-Run run(const fs::path& cache, const std::string& args) {
-  const std::string cmd = "XDG_CACHE_HOME=" + cache.string() + " " + REGRIP_BINARY + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), out};
+/// Runs regrip with XDG_CACHE_HOME=cache (each test its own: ctest runs tests in
+/// parallel); out holds stdout and stderr together.
+regrip::test::CliRun run(const fs::path& cache, const std::string& args) {
+  return regrip::test::runCommand("XDG_CACHE_HOME=" + cache.string() + " " + REGRIP_BINARY + " " + args + " 2>&1");
 }
 
 nlohmann::json readJson(const fs::path& f) {
@@ -42,12 +33,7 @@ nlohmann::json readJson(const fs::path& f) {
 
 class SolveCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("regrip_solve_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = regrip::test::scratchDir("solve"); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };
