@@ -3,6 +3,7 @@
 // REGRIP_BINARY) for its exit status and stdout, and a scratch directory per test.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -26,11 +27,13 @@ inline CliRun runCommand(const std::string& command) {
   return {WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), out};
 }
 
-/// <tmp>/regrip_<prefix>_<current test's name>, made empty (each test its own: ctest
-/// runs tests in parallel). The caller removes it.
+/// <tmp>/regrip_<prefix>_<current test's name>_<pid>, made empty: each test its own
+/// (ctest runs tests in parallel, and other checkouts may run the same tests at the
+/// same time). The caller removes it.
 inline std::filesystem::path scratchDir(const std::string& prefix) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("regrip_" + prefix + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                   ("regrip_" + prefix + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                    std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
