@@ -64,7 +64,10 @@ class RobotQueryWorld : public QueryWorld {
     return out;
   }
   void bump(const std::vector<Configuration>& path, double s, double sign) override {
-    planner_.bump(in_.graph, costs_, pointAlong(checker_.metric(), path, s), sign);
+    // The loop bumps at dead ends and failed extractions, and unbumps only at the
+    // evenly spaced points of a completed plan (query_loop.hpp).
+    planner_.bump(in_.graph, costs_, pointAlong(checker_.metric(), path, s), sign,
+                  sign > 0 ? roadmap::CostSource::kDeadEnd : roadmap::CostSource::kPlan);
   }
   ExtractOutcome extract(const std::vector<Configuration>& path, const std::vector<Hold>& holds) override {
     Extraction ex = extractPlan(modelFor(path), holds, params_.extraction);

@@ -30,7 +30,10 @@ void LazyPlannerParams::validate() const {
   if (connect_enough < 1) throw InputError("", "connect_enough", "must be at least 1");
   pos(connect_radius, "connect_radius");
   pos(bump_radius, "bump_radius");
+  pos(unbump_radius, "unbump_radius");
   if (!(cost_weight >= 0) || !std::isfinite(cost_weight)) throw InputError("", "cost_weight", "must be >= 0");
+  if (!(edge_cost_weight >= 0) || !std::isfinite(edge_cost_weight))
+    throw InputError("", "edge_cost_weight", "must be >= 0");
   if (!(bump_height >= 0) || !std::isfinite(bump_height)) throw InputError("", "bump_height", "must be >= 0");
   if (max_candidates < 1) throw InputError("", "max_candidates", "must be at least 1");
 }
@@ -61,24 +64,23 @@ double WorldOracle::firstInvalidFraction(const Configuration& a, const Configura
 LazyPlanner::LazyPlanner(LazyPlannerParams params) : params_(params) { params_.validate(); }
 
 void LazyPlanner::bump(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const Configuration& y, double sign,
-                       const std::vector<roadmap::EdgeId>* edges) const {
+                       roadmap::CostSource source) const {
   REGRIP_CHECK(costs.fits(graph), "learned costs must have one entry per vertex and edge of the graph");
-  // The paper applies the bump to every vertex (its roadmap is small); so do we:
-  // a few thousand metric evaluations cost microseconds.
-  const double r = params_.bump_radius;
-  for (VertexId x = 0; x < graph.vertexCount(); ++x) {
-    const double d = graph.metric()(graph.vertex(x), y) / r;
-    costs.vertex[x] = std::max(0.0, costs.vertex[x] + sign * params_.bump_height / (1.0 + d * d));
-  }
-  auto bumpEdge = [&](roadmap::EdgeId e) {
-    const auto& E = graph.edge(e);
-    const double d = graph.metric()(interpolate(graph.vertex(E.a), graph.vertex(E.b), 0.5), y) / r;
-    costs.edge[e] = std::max(0.0, costs.edge[e] + sign * params_.bump_height / (1.0 + d * d));
+  // The paper applies the bump to every vertex (its roadmap is small); so do we,
+  // and to every edge: a few thousand metric evaluations cost microseconds. One
+  // rule for both (lazy_planner.hpp): an unbump lowers every edge near y too, not
+  // only the path's own, so an edge nobody uses again can still recover.
+  const double r = sign > 0 ? params_.bump_radius : params_.unbump_radius;
+  auto apply = [&](double& c, const Configuration& x) {
+    const double d = graph.metric()(x, y) / r;
+    c = std::max(0.0, c + sign * params_.bump_height / (1.0 + d * d));
   };
-  if (edges)
-    for (roadmap::EdgeId e : *edges) bumpEdge(e);
-  else
-    for (roadmap::EdgeId e = 0; e < graph.edgeCount(); ++e) bumpEdge(e);
+  for (VertexId x = 0; x < graph.vertexCount(); ++x) apply(costs.vertex[x], graph.vertex(x));
+  for (roadmap::EdgeId e = 0; e < graph.edgeCount(); ++e) {
+    const auto& E = graph.edge(e);
+    apply(costs.edge[e], interpolate(graph.vertex(E.a), graph.vertex(E.b), 0.5));
+  }
+  costs.events.count(source);
 }
 
 namespace {
@@ -151,7 +153,7 @@ bool validateCandidate(Query& q, const roadmap::SearchResult& cand, const LazyPl
       q.vflag[v] = kInvalid;
       ++stats.invalid_vertices;
       ++stats.bumps;
-      planner.bump(graph, costs, graph.vertex(v), +1.0);
+      planner.bump(graph, costs, graph.vertex(v), +1.0, roadmap::CostSource::kLazyInvalid);
       ok = false;
     }
   }
@@ -169,7 +171,8 @@ bool validateCandidate(Query& q, const roadmap::SearchResult& cand, const LazyPl
     ++stats.invalid_edges;
     ++stats.bumps;
     // "Some configuration y in a plan candidate" (III-C): the first invalid one.
-    planner.bump(graph, costs, interpolate(A, B, oracle.firstInvalidFraction(A, B)), +1.0);
+    planner.bump(graph, costs, interpolate(A, B, oracle.firstInvalidFraction(A, B)), +1.0,
+                 roadmap::CostSource::kLazyInvalid);
     return false;  // re-plan at once: the rest of this candidate may never be needed
   }
   return true;
@@ -195,15 +198,15 @@ ObjectPlan LazyPlanner::plan(const roadmap::Graph& graph, roadmap::LearnedCosts&
     return out;
   }
 
-  // w(a, b) = length + cost_weight * ((c(a) + c(b)) / 2 + edge cost); the query's
-  // own vertices and edges cost nothing. Read at every relaxation, so a bump
-  // between candidates steers the next search.
+  // w(e) = length + cost_weight * (c(a) + c(b)) / 2 + edge_cost_weight * c(e); the
+  // query's own vertices and edges cost nothing. Read at every relaxation, so a
+  // bump between candidates steers the next search.
   const int n = graph.vertexCount();
-  const double w = params_.cost_weight;
+  const double wv = params_.cost_weight, we = params_.edge_cost_weight;
   auto cost = [&](VertexId v) { return v < n ? costs.vertex[v] : 0.0; };
   const roadmap::WeightFn weight = [&](int e, VertexId a, VertexId b, double len) {
     if (e >= 0 && q.eflag[e] == kInvalid) return std::numeric_limits<double>::infinity();
-    return len + w * (0.5 * (cost(a) + cost(b)) + (e >= 0 ? costs.edge[e] : 0.0));
+    return len + wv * 0.5 * (cost(a) + cost(b)) + (e >= 0 ? we * costs.edge[e] : 0.0);
   };
   const roadmap::VertexOkFn vertexOk = [&](VertexId v) { return q.vflag[v] != kInvalid; };
 
@@ -227,12 +230,8 @@ ObjectPlan LazyPlanner::plan(const roadmap::Graph& graph, roadmap::LearnedCosts&
       if (v < n) out.vertices.push_back(v);
     }
     out.length = pathLength(graph.metric(), out.path);
-    if (params_.unbump_on_success) {
-      std::vector<roadmap::EdgeId> used;
-      for (int e : cand.edges)
-        if (e >= 0) used.push_back(e);
-      for (VertexId v : out.vertices) bump(graph, costs, graph.vertex(v), -1.0, &used);
-    }
+    if (params_.unbump_on_success)  // around every vertex of the valid candidate (III-C)
+      for (VertexId v : out.vertices) bump(graph, costs, graph.vertex(v), -1.0, roadmap::CostSource::kLazyValid);
     return out;
   }
   out.status = ObjectPlanStatus::kCandidateLimit;

@@ -59,6 +59,7 @@ LazyPlannerParams params() {
   p.connect_radius = 0.05;
   p.bump_height = 0.2;
   p.bump_radius = 0.05;
+  p.unbump_radius = 0.01;
   return p;
 }
 
@@ -169,8 +170,13 @@ TEST(LazyPlanner, LearnedEdgeCostReroutesWhenRoutesShareEndpoints) {
   ASSERT_TRUE(first.solved());
   EXPECT_EQ(first.stats.candidates, 2);
   // Bumped by q = 0.5 at its first invalid state (the scripted oracle says: its
-  // middle); the detour's success unbumps only the detour's own edges.
-  EXPECT_NEAR(costs.edge.at(0), 0.5, 1e-12);
+  // middle m = (0.05, 0)); then the detour's success unbumps around a, c, d, b with
+  // r_u = 0.01, every edge alike: d(m, a) = d(m, b) = 0.05 -> q / 26 each,
+  // d(m, c) = d(m, d) = hypot(0.05, 0.1) -> q / 126 each.
+  EXPECT_NEAR(costs.edge.at(0), 0.5 - 2 * 0.5 / 26 - 2 * 0.5 / 126, 1e-12);
+  // Edge a-c (midpoint (0, 0.05)): bumped 0.5 / (1 + 12.5) = 0.037 (d = 0.0707,
+  // r = 0.02), unbumped 2 q / 26 + 2 q / 126 = 0.046 (a, c at 0.05; b, d at 0.112):
+  // floored at 0.
   EXPECT_EQ(costs.edge.at(1), 0.0);
   const auto second = planner.plan(g, costs, blocked, at(-0.01, 0), at(0.11, 0));
   ASSERT_TRUE(second.solved());
@@ -220,6 +226,37 @@ TEST(LazyPlanner, UnbumpLowersCostsButNeverBelowZero) {
   EXPECT_LT(costs.vertex.at(2), bumped);
 }
 
+// One rule for vertices and edges (docs/learning.md): an unbump at y lowers every
+// edge near y, not only the edges of the path through it; and each call counts
+// its source. Ladder, q = 0.2: bump at vertex 2 with r = 0.05, unbump at vertex 1
+// with r_u = 0.01.
+TEST(LazyPlanner, AnUnbumpLowersEveryEdgeNearItAndEventsAreCounted) {
+  const Graph g = ladder();
+  LearnedCosts costs = LearnedCosts::zeros(g);
+  const LazyPlanner planner(params());
+  planner.bump(g, costs, g.vertex(2), +1.0, roadmap::CostSource::kDeadEnd);
+  // Edge 0-4 (midpoint (0, 0.05)) is d = hypot(0.2, 0.05) from vertex 2:
+  // q / (1 + 0.0425 / 0.0025) = 0.2 / 18.
+  EXPECT_NEAR(costs.edge.at(6), 0.2 / 18, 1e-12);
+  const double e01 = costs.edge.at(0);  // edge 0-1, midpoint (0.05, 0), 0.15 from vertex 2
+  EXPECT_NEAR(e01, 0.2 / 10, 1e-12);
+  // Unbump at vertex 1 (0.05 from the midpoints of 0-1 and 1-2): each of those
+  // edges loses q / (1 + 25), whichever path went through vertex 1.
+  planner.bump(g, costs, g.vertex(1), -1.0, roadmap::CostSource::kPlan);
+  EXPECT_NEAR(costs.edge.at(0), e01 - 0.2 / 26, 1e-12);
+  planner.bump(g, costs, g.vertex(2), -1.0, roadmap::CostSource::kLazyValid);
+  planner.bump(g, costs, g.vertex(2), +1.0, roadmap::CostSource::kLazyInvalid);
+  planner.bump(g, costs, g.vertex(2), +1.0);  // untracked: counts nowhere
+  EXPECT_EQ(costs.events, (roadmap::CostEvents{1, 1, 1, 1}));
+  // A query counts its own: one invalid vertex (a bump), then a valid candidate of
+  // six vertices (six unbumps).
+  ScriptedOracle o;
+  o.bad_states.insert({200, 0});
+  LearnedCosts fresh = LearnedCosts::zeros(g);
+  ASSERT_TRUE(planner.plan(g, fresh, o, at(-0.01, 0), at(0.31, 0)).solved());
+  EXPECT_EQ(fresh.events, (roadmap::CostEvents{1, 6, 0, 0}));
+}
+
 TEST(LazyPlanner, ReportsUnreachableGoalAndUnconnectedStart) {
   const Graph g = ladder();
   LearnedCosts costs = LearnedCosts::zeros(g);
@@ -264,7 +301,7 @@ TEST(LazyPlanner, EdgeWeightsCombineLengthAndMeanVertexCost) {
 }
 
 // A bump on a vertex of the shorter of two routes sends the search round the
-// longer one -- through the vertex costs alone (edges are not bumped here).
+// longer one -- through the vertex costs alone (edge costs weigh nothing here).
 //   short route s - u - t: 2 * hypot(0.2, 0.05) = 0.412311
 //   long route  s - l - t: 2 * hypot(0.2, 0.15) = 0.5
 // Bump at u, q, r = 0.05, vertices only: c(u) = q, c(s) = c(t) = q / (1 + 17)
@@ -281,17 +318,16 @@ TEST(LazyPlanner, VertexCostsSteerTheSearch) {
   g.addEdge(s, l);
   g.addEdge(l, t);
   ScriptedOracle o;
-  const std::vector<roadmap::EdgeId> no_edges;
   auto route = [&](double q) {
     LazyPlannerParams p = params();
     p.unbump_on_success = false;
     p.bump_height = q;
+    p.edge_cost_weight = 0;
     const LazyPlanner planner(p);
     LearnedCosts costs = LearnedCosts::zeros(g);
-    planner.bump(g, costs, g.vertex(u), +1.0, &no_edges);
+    planner.bump(g, costs, g.vertex(u), +1.0);
     EXPECT_NEAR(costs.vertex[s], q / 18, 1e-12);
     EXPECT_NEAR(costs.vertex[l], q / 17, 1e-12);
-    EXPECT_EQ(costs.edge, std::vector<double>(4, 0.0));
     const auto r = planner.plan(g, costs, o, at(0, 0), at(0.4, 0));
     EXPECT_TRUE(r.solved());
     return r.vertices;

@@ -5,6 +5,7 @@
 
 #include "regrip/core/interpolation.hpp"
 #include "regrip/object_planning/lazy_planner.hpp"
+#include "regrip/object_planning/object_query.hpp"
 #include "regrip/roadmap/grow_session.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
 #include "regrip/scene/keyframes.hpp"
@@ -93,6 +94,63 @@ TEST_F(RingCardSolve, TheObstacleProblemFindsTheObstacleLazily) {
   const auto& c = puzzle_->problems.get("change");
   const auto plain = LazyPlanner().plan(*graph_, fresh, WorldOracle(puzzle_->worldFor(c)), c.start, c.goal);
   EXPECT_LT(plain.length, plan.length);
+}
+
+// Paper Table II at the object level: nine runs of `change` with costs kept, the
+// block of `change_obstacle` present in runs 3-6. Checked as in the query: roadmap
+// edges against the obstacles alone, the query's own edges against everything.
+// Returns each run's candidate count and roadmap vertices.
+struct Run {
+  int candidates;
+  std::vector<roadmap::VertexId> vertices;
+};
+std::vector<Run> tableTwo(const scene::Puzzle& pz, const roadmap::Graph& g, const LazyPlannerParams& p) {
+  const LazyPlanner planner(p);
+  auto costs = roadmap::LearnedCosts::zeros(g);
+  std::vector<Run> runs;
+  for (int i = 1; i <= 9; ++i) {
+    const auto& prob = pz.problems.get(i >= 3 && i <= 6 ? "change_obstacle" : "change");
+    const ProblemWorlds w(pz, prob);
+    const auto r = planner.plan(g, costs, WorldOracle(w.obstacles), WorldOracle(w.full), prob.start, prob.goal);
+    EXPECT_TRUE(r.solved()) << "run " << i;
+    runs.push_back({r.stats.candidates, r.vertices});
+  }
+  return runs;
+}
+
+// The pattern of the paper's Table II (IV-B), with the default learning: runs 1
+// and 2 give the same path; run 3 meets the block and tries several candidates;
+// runs 4-6 need fewer (they learned where the block is); runs 7-9, the block
+// gone, keep the detour (its cost must first come down through other queries).
+TEST_F(RingCardSolve, LearningAcrossRunsFollowsTableII) {
+  const auto runs = tableTwo(*puzzle_, *graph_, LazyPlannerParams{});
+  ASSERT_EQ(runs.size(), 9u);
+  EXPECT_EQ(runs[0].vertices, runs[1].vertices);
+  EXPECT_GE(runs[2].candidates, 2);
+  EXPECT_NE(runs[2].vertices, runs[0].vertices);  // the block is on the first path
+  for (int i = 3; i < 6; ++i) EXPECT_LT(runs[i].candidates, runs[2].candidates) << "run " << i + 1;
+  for (int i = 6; i < 9; ++i) {
+    EXPECT_EQ(runs[i].vertices, runs[5].vertices) << "run " << i + 1;
+    EXPECT_EQ(runs[i].candidates, 1) << "run " << i + 1;
+  }
+}
+
+// The vertex costs on their own (edge costs weigh nothing): the block stops two
+// short routes from vertex 1 to vertex 4 -- the straight edge 1-4, which has no
+// vertex of its own and shares both ends with the detour, and the route through
+// vertices 2 and 3 (its first invalid state 0.016 from vertex 2). Vertex costs can
+// learn the second one only, so runs 4-6 try one candidate fewer than run 3; with
+// no learned cost in the weight at all, every run with the block tries as many as
+// run 3 (flags reset after each query).
+TEST_F(RingCardSolve, VertexCostsAloneLearnTheRouteThatHasVerticesOfItsOwn) {
+  LazyPlannerParams p;
+  p.edge_cost_weight = 0;
+  const auto runs = tableTwo(*puzzle_, *graph_, p);
+  ASSERT_EQ(runs.size(), 9u);
+  for (int i = 3; i < 6; ++i) EXPECT_EQ(runs[i].candidates, runs[2].candidates - 1) << "run " << i + 1;
+  p.cost_weight = 0;
+  const auto blind = tableTwo(*puzzle_, *graph_, p);
+  for (int i = 3; i < 6; ++i) EXPECT_EQ(blind[i].candidates, blind[2].candidates) << "run " << i + 1;
 }
 
 TEST_F(RingCardSolve, GrowingIsDeterministic) {

@@ -3,25 +3,34 @@
 // section III-C, after Bohlin & Kavraki's Lazy PRM, ref. [21]).
 //
 // Start and goal join the roadmap through valid straight edges to their nearest
-// vertices. A* finds the cheapest candidate path, where traversing edge (a, b)
+// vertices. A* finds the cheapest candidate path, where traversing edge e = (a, b)
 // costs
-//     w(a, b) = length(a, b) + cost_weight * (c(a) + c(b)) / 2,
-// c the learned vertex costs (0 at first). The candidate's vertices, then its
-// edges, are checked against the current environment (the problem's obstacles
-// included); what is invalid is flagged unusable and the search runs again.
-// Flags live in the query only (they reset after it); costs persist.
+//     w(e) = length(e) + cost_weight * (c(a) + c(b)) / 2 + edge_cost_weight * c(e),
+// c the learned vertex and edge costs (0 at first). The candidate's vertices, then
+// its edges, are checked against the current environment (the problem's obstacles
+// included); what is invalid is flagged unusable and the search runs again. Flags
+// live in the query only (they reset after it); costs persist.
 //
-// Learning: every invalid configuration y found on a candidate -- an invalid
-// vertex, or the first invalid state along an invalid edge ("some configuration y
-// in a plan candidate", section III-C) -- bumps every vertex x by
-//     c_b(x, y) = q / (1 + (d(x, y) / r)^2),
-// and every edge by c_b(m, y), m its midpoint. Edge costs are our extension of the
-// paper's vertex costs: on a sparse roadmap two routes can share both end vertices
-// (a straight slide from hole to hole, and the way round), and bumping vertices then
-// raises both alike -- only the edge can learn which one meets the obstacle. A valid
-// candidate unbumps (the same formula subtracted, floored at 0) around each of its
-// vertices: every vertex, as in the paper, but only the candidate's own edges -- a
-// valid path proves its edges free, not the blocked edge that shares its ends.
+// Learning (docs/learning.md). One rule for vertices and edges: an event at a
+// configuration y changes the cost of every vertex x by
+//     sign * c_b(x, y),   c_b(x, y) = q / (1 + (d(x, y) / r)^2),
+// and of every edge by sign * c_b(m, y), m its midpoint, floored at 0. A bump
+// (sign +1, radius r = bump_radius) at every invalid configuration found on a
+// candidate -- an invalid vertex, or the first invalid state along an invalid edge
+// ("some configuration y in a plan candidate", section III-C) -- and at the
+// grasp search's dead ends (III-D); an unbump (sign -1, radius unbump_radius) at
+// every vertex of the valid candidate (III-C) and at evenly spaced points of a
+// completed plan (III-D).
+//
+// Why edge costs (our extension): on a sparse roadmap two routes can share both
+// end vertices -- on the ring-and-card roadmap the straight slide 1 -> 4 and the
+// way round through 30..33 -- and then no vertex cost can tell them apart; only the
+// edge can learn which one meets the obstacle. Why a smaller unbump radius (our
+// deviation from "the opposite of the cost bump"): a valid configuration proves
+// little about its neighbours in a narrow passage, and on a sparse roadmap the
+// valid detour passes through the very vertex next to the blocked spot (0.016
+// away on that roadmap); unbumping as widely as we bump wiped every learned cost
+// within a run or two, so the planner went back into the obstacle.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -57,15 +66,26 @@ class WorldOracle : public ValidityOracle {
 };
 
 struct LazyPlannerParams {
-  int connect_k = 10;            ///< nearest vertices tried when joining start / goal
-  int connect_enough = 3;        ///< ... stopping after this many valid edges
-  double connect_radius = 0.15;  ///< ... within this distance [metric units]
-  double cost_weight = 1.0;      ///< weight of vertex costs against lengths
-  /// q of the cost bump [metric units of path length]: about a short path's length
-  /// (the ring-and-card paths are 0.25-1.0), so that two or three runs into an
-  /// obstacle outweigh a detour of that size (paper Table II).
-  double bump_height = 0.25;
-  double bump_radius = 0.03;      ///< r of the cost bump [metric units]
+  int connect_k = 10;             ///< nearest vertices tried when joining start / goal
+  int connect_enough = 3;         ///< ... stopping after this many valid edges
+  double connect_radius = 0.15;   ///< ... within this distance [metric units]
+  double cost_weight = 1.0;       ///< weight of vertex costs against lengths
+  double edge_cost_weight = 1.0;  ///< weight of edge costs against lengths
+  /// q of the cost bump and unbump [metric units of path length]: about the
+  /// detour a blocked route costs (on the ring-and-card roadmap the way round is
+  /// 0.45 longer than the straight slide), so that one run into an obstacle
+  /// outweighs it and the detour is kept after the obstacle is gone (paper Table II).
+  double bump_height = 1.0;
+  /// r of the cost bump [metric units]: about a third of the roadmap's typical edge
+  /// (0.06-0.1 on the ring-and-card roadmap), so that an invalid state reaches the
+  /// vertices of its own edge strongly (c_b = q / 2 at d = r) and the next vertex
+  /// but one hardly at all (c_b < q / 10 at d > 3 r).
+  double bump_radius = 0.03;
+  /// r of the unbump [metric units]: a third of the bump's, about 3 collision-check
+  /// steps: a valid configuration clears its own vertex (and edges through it
+  /// halfway at most, c_b(m) < q / 25 at an edge midpoint 0.05 away) and hardly
+  /// the blocked spot beside it (see above).
+  double unbump_radius = 0.01;
   int max_candidates = 500;       ///< candidate paths before giving up
   bool unbump_on_success = true;  ///< lower costs around a valid candidate's vertices
 
@@ -112,17 +132,18 @@ class LazyPlanner {
   ObjectPlan plan(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const ValidityOracle& roadmap_oracle,
                   const ValidityOracle& query_oracle, const Configuration& start, const Configuration& goal) const;
 
-  /// The cost bump around a configuration y (paper section III-C):
-  /// c_b(x, y) = q / (1 + (d(x, y) / r)^2), q = bump_height, r = bump_radius,
-  /// added times `sign` to the cost of every vertex x of `graph` and, at the edge's
-  /// midpoint m, c_b(m, y) to every edge -- or only to the edges in `edges` when
-  /// given. sign = +1 bumps (an invalid configuration on a candidate here; a dead
-  /// end of the grasp sequence search, paper III-D), sign = -1 unbumps (a valid
-  /// candidate, a successful plan); a cost never goes below 0. Cost: one metric
-  /// evaluation per vertex and edge touched.
+  /// The cost bump around a configuration y (paper sections III-C, III-D):
+  /// adds sign * c_b(x, y) = sign * q / (1 + (d(x, y) / r)^2) to the cost of every
+  /// vertex x of `graph`, and sign * c_b(m, y) to every edge, m its midpoint; a
+  /// cost never goes below 0. q = bump_height; r = bump_radius for a bump (sign >
+  /// 0), unbump_radius for an unbump (sign < 0); |sign| scales q. sign = +1 bumps
+  /// (an invalid configuration on a candidate; a dead end of the grasp sequence
+  /// search), sign = -1 unbumps (a valid candidate; a successful plan). Counts one
+  /// event of `source` in costs.events. Cost: one metric evaluation per vertex and
+  /// per edge.
   /// @throws std::logic_error when `costs` does not fit `graph`.
   void bump(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const Configuration& y, double sign = +1.0,
-            const std::vector<roadmap::EdgeId>* edges = nullptr) const;
+            roadmap::CostSource source = roadmap::CostSource::kUntracked) const;
 
   const LazyPlannerParams& params() const { return params_; }
 
