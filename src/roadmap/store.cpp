@@ -14,7 +14,7 @@ namespace regrip::roadmap {
 
 namespace {
 
-// Schema, version 2 (docs/formats.md). Ids are the graph's dense indices. The
+// Schema, version 3 (docs/formats.md). Ids are the graph's dense indices. The
 // learned costs have their own table (version 1 kept them as columns of vertices
 // and edges): the roadmap's geometry and what planning learned on it are apart.
 constexpr const char* kSchema = R"sql(
@@ -32,7 +32,30 @@ CREATE TABLE IF NOT EXISTS zones(
 CREATE TABLE IF NOT EXISTS costs(
   kind TEXT NOT NULL CHECK(kind IN ('vertex', 'edge')), id INTEGER NOT NULL, cost REAL NOT NULL,
   PRIMARY KEY(kind, id));
+CREATE TABLE IF NOT EXISTS cost_events(
+  source TEXT PRIMARY KEY CHECK(source IN ('lazy_bumps', 'lazy_unbumps', 'dead_end_bumps', 'plan_unbumps')),
+  count INTEGER NOT NULL CHECK(count >= 0));
 )sql";
+
+// Version 2 -> 3, in place: the counts of bumps and unbumps by source get their
+// table (a missing row means 0: a version-2 store's costs came from uncounted
+// events). Run in one transaction with the version bump, like kMigrate1To2.
+constexpr const char* kMigrate2To3 = R"sql(
+CREATE TABLE cost_events(
+  source TEXT PRIMARY KEY CHECK(source IN ('lazy_bumps', 'lazy_unbumps', 'dead_end_bumps', 'plan_unbumps')),
+  count INTEGER NOT NULL CHECK(count >= 0));
+UPDATE meta SET value = '3' WHERE key = 'format_version';
+)sql";
+
+/// The cost_events rows and the counters they hold.
+struct EventColumn {
+  const char* source;
+  long long CostEvents::*count;
+};
+constexpr EventColumn kEventColumns[] = {{"lazy_bumps", &CostEvents::lazy_bumps},
+                                         {"lazy_unbumps", &CostEvents::lazy_unbumps},
+                                         {"dead_end_bumps", &CostEvents::dead_end_bumps},
+                                         {"plan_unbumps", &CostEvents::plan_unbumps}};
 
 // Version 1 -> 2, in place: the cost columns move into the costs table (only the
 // non-zero ones: a missing row means 0), the columns go. SQLite's DDL is
@@ -167,10 +190,11 @@ RoadmapStore RoadmapStore::openForReading(const std::filesystem::path& file) {
   }
   if (!hasMeta) throw InputError(file.string(), "", "not a regrip roadmap store (no meta table)");
   std::string v = s.metadata("format_version");
-  if (v == "1") {
-    // Migrate in place, in one transaction: a crash leaves the version-1 store as it was.
+  if (v == "1" || v == "2") {
+    // Migrate in place, in one transaction: a crash leaves the old store as it was.
     Transaction t(s.db_, file.string());
-    exec(s.db_, kMigrate1To2, file.string());
+    if (v == "1") exec(s.db_, kMigrate1To2, file.string());
+    exec(s.db_, kMigrate2To3, file.string());
     t.commit();
     v = s.metadata("format_version");
   }
@@ -280,6 +304,10 @@ LearnedCosts RoadmapStore::loadCosts() const {
                            ", or a negative or non-finite cost)");
     table[id] = cost;
   }
+  Stmt ev(db_, "SELECT source, count FROM cost_events", file_.string());
+  while (ev.step())
+    for (const auto& col : kEventColumns)
+      if (ev.text(0) == col.source) c.events.*col.count = ev.integer(1);
   return c;
 }
 
@@ -294,7 +322,19 @@ void RoadmapStore::saveCosts(const LearnedCosts& costs) {
     if (costs.vertex[v] != 0) ins.bind(1, std::string("vertex")).bind(2, int(v)).bind(3, costs.vertex[v]).run();
   for (std::size_t e = 0; e < costs.edge.size(); ++e)
     if (costs.edge[e] != 0) ins.bind(1, std::string("edge")).bind(2, int(e)).bind(3, costs.edge[e]).run();
+  exec(db_, "DELETE FROM cost_events", file_.string());
+  Stmt iev(db_, "INSERT INTO cost_events(source, count) VALUES(?, ?)", file_.string());
+  for (const auto& col : kEventColumns)
+    if (costs.events.*col.count != 0) iev.bind(1, std::string(col.source)).bind(2, costs.events.*col.count).run();
   t.commit();
+}
+
+LearnedCosts RoadmapStore::resetCosts() {
+  Transaction t(db_, file_.string());
+  LearnedCosts cleared = loadCosts();
+  exec(db_, "DELETE FROM costs; DELETE FROM cost_events;", file_.string());
+  t.commit();
+  return cleared;
 }
 
 std::map<std::string, std::string> RoadmapStore::metadata() const {

@@ -75,11 +75,13 @@ TEST_F(Store, GrowsIncrementallyAndSavesCosts) {
   for (double& x : c.vertex) x = rng.uniform01();
   for (double& x : c.edge) x = rng.uniform01();
   c.vertex[7] = 0.0;
+  c.events = {3, 5, 0, 10};  // the counts of bumps and unbumps round-trip with them
   s.saveCosts(c);
   {
     const LearnedCosts back = s.loadCosts();
     EXPECT_EQ(back.vertex, c.vertex);
     EXPECT_EQ(back.edge, c.edge);
+    EXPECT_EQ(back.events, c.events);
   }
   // The graph grows: the new vertex and edge cost 0, the old costs stay.
   const auto v = g.addVertex(Configuration::identity());
@@ -103,7 +105,8 @@ TEST_F(Store, GrowsIncrementallyAndSavesCosts) {
 
 // A store of format version 1 (costs as columns of vertices and edges, written
 // here by hand in that schema) is migrated in place on open: the costs move to
-// the costs table, the columns go, the version becomes 2, nothing else changes.
+// the costs table, the columns go, the event counts' table comes (empty: 0), the
+// version becomes 3, nothing else changes.
 TEST_F(Store, MigratesAVersionOneStoreInPlace) {
   sql(R"sql(
     CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -121,7 +124,7 @@ TEST_F(Store, MigratesAVersionOneStoreInPlace) {
     INSERT INTO zones VALUES(0, 0, 3, 0.02);
   )sql");
   auto s = RoadmapStore::open(file_, "s", false);
-  EXPECT_EQ(s.metadata("format_version"), "2");
+  EXPECT_EQ(s.metadata("format_version"), "3");
   EXPECT_EQ(s.metadata("seed"), "5");
   const Graph g = s.loadGraph(Metric(0.05));
   ASSERT_EQ(g.vertexCount(), 3);
@@ -131,13 +134,75 @@ TEST_F(Store, MigratesAVersionOneStoreInPlace) {
   const LearnedCosts c = s.loadCosts();
   EXPECT_EQ(c.vertex, (std::vector<double>{0.25, 0.0, 1.5}));
   EXPECT_EQ(c.edge, (std::vector<double>{0.75, 0.0}));
+  EXPECT_EQ(c.events, CostEvents{});
   EXPECT_EQ(s.loadZones().size(), 1u);
   EXPECT_EQ(s.verticesNeedingZones(), (std::vector<VertexId>{2}));
-  // The store is now of version 2 for good: it reopens without migrating, and
+  // The store is now of version 3 for good: it reopens without migrating, and
   // new costs go to the costs table.
-  s.saveCosts(LearnedCosts{{0, 0, 0}, {0, 2.0}});
+  s.saveCosts(LearnedCosts{{0, 0, 0}, {0, 2.0}, {1, 0, 0, 0}});
   auto again = RoadmapStore::open(file_, "s", false);
   EXPECT_EQ(again.loadCosts().edge, (std::vector<double>{0.0, 2.0}));
+  EXPECT_EQ(again.loadCosts().events.lazy_bumps, 1);
+}
+
+// A store of format version 2 (the costs table, no event counts; written here by
+// hand in that schema) is migrated in place on open: the cost_events table comes,
+// empty (counts 0: nothing counted the events of a version-2 store), the version
+// becomes 3, costs and graph unchanged.
+TEST_F(Store, MigratesAVersionTwoStoreInPlace) {
+  sql(R"sql(
+    CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+    CREATE TABLE vertices(id INTEGER PRIMARY KEY, px REAL NOT NULL, py REAL NOT NULL, pz REAL NOT NULL,
+      qw REAL NOT NULL, qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL,
+      zones_stale INTEGER NOT NULL DEFAULT 1);
+    CREATE TABLE edges(id INTEGER PRIMARY KEY, a INTEGER NOT NULL REFERENCES vertices(id),
+      b INTEGER NOT NULL REFERENCES vertices(id), length REAL NOT NULL);
+    CREATE TABLE zones(vertex INTEGER NOT NULL REFERENCES vertices(id), arm INTEGER NOT NULL,
+      grasp INTEGER NOT NULL, length REAL NOT NULL, PRIMARY KEY(vertex, arm, grasp));
+    CREATE TABLE costs(kind TEXT NOT NULL CHECK(kind IN ('vertex', 'edge')), id INTEGER NOT NULL,
+      cost REAL NOT NULL, PRIMARY KEY(kind, id));
+    INSERT INTO meta VALUES('format_version', '2'), ('scene_hash', 's');
+    INSERT INTO vertices VALUES(0, 0, 0, 0, 1, 0, 0, 0, 0), (1, 0.1, 0, 0, 1, 0, 0, 0, 0);
+    INSERT INTO edges VALUES(0, 0, 1, 0.1);
+    INSERT INTO costs VALUES('vertex', 1, 0.5), ('edge', 0, 0.125);
+  )sql");
+  auto s = RoadmapStore::open(file_, "s", false);
+  EXPECT_EQ(s.metadata("format_version"), "3");
+  EXPECT_EQ(s.loadGraph(Metric(0.05)).edgeCount(), 1);
+  const LearnedCosts c = s.loadCosts();
+  EXPECT_EQ(c.vertex, (std::vector<double>{0.0, 0.5}));
+  EXPECT_EQ(c.edge, (std::vector<double>{0.125}));
+  EXPECT_EQ(c.events, CostEvents{});
+  LearnedCosts counted = c;
+  counted.events.dead_end_bumps = 4;
+  s.saveCosts(counted);
+  EXPECT_EQ(RoadmapStore::open(file_, "s", false).loadCosts().events.dead_end_bumps, 4);
+}
+
+// Forgetting what was learned: costs and counts go, in one transaction; the
+// graph, the zones and the metadata stay. Returns what it cleared.
+TEST_F(Store, ResetCostsKeepsTheGraphAndZones) {
+  Graph g = randomGraph(5, 3);
+  auto s = RoadmapStore::open(file_, "h", true);
+  s.saveGraph(g, {{"seed", "7"}});
+  s.replaceZones({{0, 0, 1, 0.25}}, {}, "gh");
+  LearnedCosts c = LearnedCosts::zeros(g);
+  c.vertex[2] = 0.5;
+  c.edge[1] = 0.25;
+  c.edge[3] = 0.75;
+  c.events = {2, 3, 1, 10};
+  s.saveCosts(c);
+  const LearnedCosts cleared = s.resetCosts();
+  EXPECT_EQ(cleared.vertex, c.vertex);
+  EXPECT_EQ(cleared.edge, c.edge);
+  EXPECT_EQ(cleared.events, c.events);
+  const LearnedCosts now = s.loadCosts();
+  EXPECT_EQ(now.vertex, std::vector<double>(5, 0.0));
+  EXPECT_EQ(now.edge, std::vector<double>(4, 0.0));
+  EXPECT_EQ(now.events, CostEvents{});
+  EXPECT_EQ(s.loadGraph(Metric(0.05)).vertexCount(), 5);
+  EXPECT_EQ(s.loadZones().size(), 1u);
+  EXPECT_EQ(s.metadata("seed"), "7");
 }
 
 TEST_F(Store, ZonesAndStaleVertices) {

@@ -6,8 +6,8 @@
 // one transaction, so a crash or Ctrl-C mid-growth leaves the last committed
 // roadmap intact. A store of an unknown format version, or built for another
 // scene, is refused with an InputError naming the file and the field; a store of
-// version 1 (costs as columns of vertices and edges) is migrated in place on open,
-// in one transaction.
+// version 1 (costs as columns of vertices and edges) or 2 (no counts of bumps and
+// unbumps) is migrated in place on open, in one transaction.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -34,10 +34,11 @@ struct ZoneRecord {
 
 class RoadmapStore {
  public:
-  static constexpr int kFormatVersion = 2;
+  static constexpr int kFormatVersion = 3;
 
   /// Opens the store for the scene with `scene_hash`; creates it when missing and
-  /// `create` is true. A version-1 store is migrated to version 2 first (lossless).
+  /// `create` is true. A version-1 or -2 store is migrated to version 3 first
+  /// (lossless; a version-2 store's event counts start at 0).
   /// @throws InputError when the file is not a regrip store, is of another format
   /// version, or was built for another scene.
   static RoadmapStore open(const std::filesystem::path& file, const std::string& scene_hash, bool create);
@@ -54,13 +55,17 @@ class RoadmapStore {
   /// extend the stored ones: graphs only grow), plus the given metadata, in one
   /// transaction. Learned costs are untouched (new vertices and edges cost 0).
   void saveGraph(const Graph& graph, const std::map<std::string, std::string>& metadata = {});
-  /// The learned costs, one entry per stored vertex and edge (0 where none was saved).
+  /// The learned costs, one entry per stored vertex and edge (0 where none was
+  /// saved), and the counts of the events that made them.
   /// @throws InputError for a cost of a missing vertex or edge, or a negative one.
   LearnedCosts loadCosts() const;
-  /// Replaces all learned costs (learning, paper Table II) in one transaction.
-  /// Entries past `costs`' size count as 0. @throws std::logic_error for costs of
-  /// vertices or edges the store does not hold.
+  /// Replaces all learned costs and their event counts (learning, paper Table II)
+  /// in one transaction. Entries past `costs`' size count as 0.
+  /// @throws std::logic_error for costs of vertices or edges the store does not hold.
   void saveCosts(const LearnedCosts& costs);
+  /// Forgets every learned cost and event count in one transaction, keeping the
+  /// graph, the zones and the metadata; returns what was cleared.
+  LearnedCosts resetCosts();
 
   std::map<std::string, std::string> metadata() const;
   std::string metadata(const std::string& key, const std::string& fallback = "") const;
