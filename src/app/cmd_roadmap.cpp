@@ -1,4 +1,4 @@
-// regrip roadmap build | info
+// regrip roadmap build | info | costs
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -86,6 +86,35 @@ int build(const BuildOptions& o) {
   return 0;
 }
 
+nlohmann::json costsJson(const roadmap::LearnedCosts& costs) {
+  auto table = [](const std::vector<double>& c) {
+    const roadmap::CostSummary s = roadmap::summarize(c);
+    return nlohmann::json{{"count", c.size()}, {"nonzero", s.nonzero}, {"max", s.max}, {"sum", s.sum}};
+  };
+  const roadmap::CostEvents& e = costs.events;
+  return {{"vertex", table(costs.vertex)},
+          {"edge", table(costs.edge)},
+          {"events",
+           {{"lazy_bumps", e.lazy_bumps},
+            {"lazy_unbumps", e.lazy_unbumps},
+            {"dead_end_bumps", e.dead_end_bumps},
+            {"plan_unbumps", e.plan_unbumps}}}};
+}
+
+/// "vertex costs: 2 of 34 nonzero, max 0.61, sum 0.9" and the edge and event lines.
+void printCosts(const roadmap::LearnedCosts& costs, const char* indent) {
+  for (const auto& [what, table] : {std::pair{"vertex", &costs.vertex}, std::pair{"edge", &costs.edge}}) {
+    const roadmap::CostSummary s = roadmap::summarize(*table);
+    std::printf("%s%s costs: %d of %zu nonzero, max %.4g, sum %.4g\n", indent, what, s.nonzero, table->size(), s.max,
+                s.sum);
+  }
+  const roadmap::CostEvents& e = costs.events;
+  std::printf(
+      "%scost events: %lld lazy-planner bumps (invalid states), %lld lazy-planner unbumps (valid paths), "
+      "%lld dead-end bumps, %lld plan unbumps\n",
+      indent, e.lazy_bumps, e.lazy_unbumps, e.dead_end_bumps, e.plan_unbumps);
+}
+
 void info(const std::string& file, bool json) {
   auto store = roadmap::RoadmapStore::openForReading(file);
   const auto meta = store.metadata();
@@ -95,26 +124,13 @@ void info(const std::string& file, bool json) {
   std::vector<int> sizes(g.componentCount(), 0);
   for (int c : comp) ++sizes[c];
   std::sort(sizes.rbegin(), sizes.rend());
-  double cmin = 0, cmax = 0, csum = 0;
-  int nonzero = 0;
-  for (int v = 0; v < g.vertexCount(); ++v) {
-    const double c = costs.vertex[v];
-    cmin = v == 0 ? c : std::min(cmin, c);
-    cmax = std::max(cmax, c);
-    csum += c;
-    nonzero += c > 0;
-  }
   const auto zones = store.loadZones();
   if (json) {
     nlohmann::json j{{"vertices", g.vertexCount()},
                      {"edges", g.edgeCount()},
                      {"components", g.componentCount()},
                      {"component_sizes", sizes},
-                     {"cost",
-                      {{"min", cmin},
-                       {"max", cmax},
-                       {"mean", g.vertexCount() ? csum / g.vertexCount() : 0.0},
-                       {"nonzero", nonzero}}},
+                     {"costs", costsJson(costs)},
                      {"zones", zones.size()},
                      {"metadata", meta}};
     std::printf("%s\n", j.dump(2).c_str());
@@ -127,16 +143,27 @@ void info(const std::string& file, bool json) {
     for (std::size_t i = 0; i < std::min<std::size_t>(5, sizes.size()); ++i) std::printf(" %d", sizes[i]);
     std::printf(")");
   }
-  std::printf("\n  vertex costs: min %.4g, mean %.4g, max %.4g, %d nonzero\n", cmin,
-              g.vertexCount() ? csum / g.vertexCount() : 0.0, cmax, nonzero);
+  std::printf("\n");
+  printCosts(costs, "  ");
   std::printf("  grasp zones: %zu records\n", zones.size());
   for (const auto& [k, v] : meta) std::printf("  %-16s %s\n", k.c_str(), v.c_str());
+}
+
+/// `roadmap costs --reset`: forgets what planning learned (costs and counts), in
+/// one transaction; the graph, zones and metadata stay.
+void costsCommand(const std::string& file, bool reset) {
+  if (!reset) throw InputError("", "--reset", "say what to do with the costs (only --reset is known)");
+  auto store = roadmap::RoadmapStore::openForReading(file);
+  const roadmap::LearnedCosts cleared = store.resetCosts();
+  std::printf("cleared the learned costs of %s:\n", file.c_str());
+  printCosts(cleared, "  ");
 }
 
 }  // namespace
 
 void addRoadmapCommands(CLI::App& app) {
-  auto* rm = app.add_subcommand("roadmap", "the object roadmap: grow it (paper Algorithm 1), inspect it");
+  auto* rm = app.add_subcommand(
+      "roadmap", "the object roadmap: grow it (paper Algorithm 1), inspect it, forget its learned costs");
   rm->require_subcommand(1);
   static BuildOptions o;
   auto* b = rm->add_subcommand("build", "grow a roadmap store from operator queries and/or random queries (resumable)");
@@ -163,6 +190,12 @@ void addRoadmapCommands(CLI::App& app) {
   i->add_option("--store", infoStore, "roadmap store")->required();
   i->add_flag("--json", infoJson, "print as JSON");
   i->callback([] { info(infoStore, infoJson); });
+  static std::string costsStore;
+  static bool costsReset = false;
+  auto* c = rm->add_subcommand("costs", "the costs planning learned on a store (docs/learning.md)");
+  c->add_option("--store", costsStore, "roadmap store")->required();
+  c->add_flag("--reset", costsReset, "forget every learned cost and event count (keeps graph and zones)");
+  c->callback([] { costsCommand(costsStore, costsReset); });
 }
 
 }  // namespace regrip::app

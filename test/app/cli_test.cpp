@@ -166,12 +166,58 @@ TEST_F(Cli, LearnPersistsCostsOnlyWhenAsked) {
   const std::string store = (dir_ / "rc.db").string();
   ASSERT_EQ(run("roadmap build --store " + store).status, 0);
   auto costSum = [&] {
-    return nlohmann::json::parse(run("roadmap info --json --store " + store).out)["cost"]["max"].get<double>();
+    const auto c = nlohmann::json::parse(run("roadmap info --json --store " + store).out)["costs"];
+    return c["vertex"]["sum"].get<double>() + c["edge"]["sum"].get<double>();
   };
   ASSERT_EQ(run("plan object --store " + store + " --problem change_obstacle").status, 0);
   EXPECT_EQ(costSum(), 0.0);  // Table I: nothing kept
   ASSERT_EQ(run("plan object --store " + store + " --problem change_obstacle --learn").status, 0);
   EXPECT_GT(costSum(), 0.0);  // Table II: the bumps around the block are kept
+}
+
+// What was learned is visible (vertex and edge statistics, the counts of each
+// source of bumps) and can be forgotten; the graph stays.
+TEST_F(Cli, RoadmapInfoShowsLearnedCostsAndCostsResetForgetsThem) {
+  const std::string store = (dir_ / "rc.db").string();
+  ASSERT_EQ(run("roadmap build --store " + store).status, 0);
+  ASSERT_EQ(run("plan object --store " + store + " --problem change_obstacle --learn").status, 0);
+  const auto info = [&] { return nlohmann::json::parse(run("roadmap info --json --store " + store).out); };
+  const auto learned = info();
+  // The block invalidates two roadmap edges of the first candidates (a bump each),
+  // then a valid path unbumps around each of its vertices.
+  EXPECT_GT(learned["costs"]["edge"]["nonzero"].get<int>(), 0);
+  EXPECT_GT(learned["costs"]["vertex"]["max"].get<double>(), 0.0);
+  EXPECT_EQ(learned["costs"]["edge"]["count"], learned["edges"]);
+  EXPECT_GE(learned["costs"]["events"]["lazy_bumps"].get<int>(), 1);
+  EXPECT_GE(learned["costs"]["events"]["lazy_unbumps"].get<int>(), 2);  // start ... goal: at least two vertices
+  EXPECT_EQ(learned["costs"]["events"]["dead_end_bumps"], 0);           // no grasp search here
+  EXPECT_EQ(learned["costs"]["events"]["plan_unbumps"], 0);
+  const auto text = run("roadmap info --store " + store);
+  EXPECT_NE(text.out.find("edge costs: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("lazy-planner bumps"), std::string::npos) << text.out;
+
+  const auto reset = run("roadmap costs --reset --store " + store);
+  ASSERT_EQ(reset.status, 0) << reset.out;
+  EXPECT_NE(reset.out.find("cleared the learned costs of " + store), std::string::npos) << reset.out;
+  EXPECT_NE(reset.out.find(std::to_string(learned["costs"]["edge"]["nonzero"].get<int>()) + " of "), std::string::npos)
+      << reset.out;
+  const auto after = info();
+  EXPECT_EQ(after["costs"]["vertex"]["nonzero"], 0);
+  EXPECT_EQ(after["costs"]["edge"]["nonzero"], 0);
+  EXPECT_EQ(after["costs"]["events"]["lazy_bumps"], 0);
+  EXPECT_EQ(after["vertices"], learned["vertices"]);  // the graph stays
+  EXPECT_EQ(after["edges"], learned["edges"]);
+
+  // A file that is not a store: status 2, naming the file; nothing created.
+  const std::string bogus = (dir_ / "not_a_store.db").string();
+  std::ofstream(bogus) << "hello";
+  const auto bad = run("roadmap costs --reset --store " + bogus);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find(bogus), std::string::npos) << bad.out;
+  const auto missing = run("roadmap costs --reset --store " + (dir_ / "none.db").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("none.db"), std::string::npos) << missing.out;
+  EXPECT_FALSE(fs::exists(dir_ / "none.db"));
 }
 
 TEST_F(Cli, StoreOfAnotherSceneIsRefusedAndKept) {
