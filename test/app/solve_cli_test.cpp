@@ -118,6 +118,14 @@ TEST_F(SolveCli, CostsLearnedInAQueryPersistOnlyWithLearn) {
   r = run(cache, "solve --problem change_obstacle --learn");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_GT(nonzeroCosts(store), 0);
+  // Each source counted (docs/learning.md): the same query again (same costs, all
+  // 0, so the same search) bumps once per dead end, and the solved path is
+  // unbumped at the 10 evenly spaced points of QueryLoopParams::unbump_points.
+  const auto events = regrip::roadmap::RoadmapStore::openForReading(store).loadCosts().events;
+  EXPECT_EQ(events.dead_end_bumps, j["dead_ends"].get<long long>());
+  EXPECT_EQ(events.plan_unbumps, 10);
+  EXPECT_GE(events.lazy_bumps, 1);  // the block: an invalid roadmap edge at least
+  EXPECT_GE(events.lazy_unbumps, 2);
 }
 
 TEST_F(SolveCli, BadInputIsStatusTwoNamingTheField) {
