@@ -94,6 +94,28 @@ test('the panel names the problem and the path length; the legend shows the cost
   assert.equal(Number(ticks[ticks.length - 1]), Number(hi.toPrecision(3)));
 });
 
+test('edges are coloured by their own learned cost, on the scale of the vertices', async () => {
+  // The fixture store: edge e costs (e % 3) * 0.5, vertex 0 costs 0 (make_fixtures.mjs).
+  const rm = await viewer(() => window.regripViewer.data.roadmap);
+  assert.equal(rm.edge_costs.length, rm.edge_count);
+  rm.edge_costs.forEach((c, e) => assert.equal(c, (e % 3) * 0.5, `edge ${e}`));
+  assert.ok(rm.cost_max >= 1.0 && rm.cost_min === 0, 'the scale covers the edge costs');
+  const ec = await viewer(() => window.regripViewer.edgeColors());
+  const vc = await viewer(() => window.regripViewer.vertexColors());
+  assert.equal(ec.length, 6 * rm.edge_count);
+  const end = (e, k) => ec.slice(6 * e + 3 * k, 6 * e + 3 * k + 3).map((x) => x.toFixed(5)).join(',');
+  const byCost = new Map();
+  for (let e = 0; e < rm.edge_count; ++e) {
+    assert.equal(end(e, 0), end(e, 1), `edge ${e}: both ends one colour`);
+    const c = rm.edge_costs[e];
+    if (!byCost.has(c)) byCost.set(c, end(e, 0));
+    assert.equal(end(e, 0), byCost.get(c), `edges of cost ${c} drawn alike`);
+  }
+  assert.equal(new Set(byCost.values()).size, 3, 'three edge costs, three colours');
+  // Cost 0 is the bottom of the one scale: edge 0 has vertex 0's colour.
+  assert.equal(end(0, 0), vc.slice(0, 3).map((x) => x.toFixed(5)).join(','));
+});
+
 test('moving the time slider moves the object and changes the image', async () => {
   const { page } = opened;
   const before = await canvasPixels(page);

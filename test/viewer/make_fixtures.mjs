@@ -13,14 +13,16 @@ const out = env.fixtures;
 rmSync(out, { recursive: true, force: true });
 mkdirSync(out, { recursive: true });
 
-// 1. A real store, written by regrip itself; then varied vertex costs (as learning
-//    leaves them), so the colour scale has a range to show.
+// 1. A real store, written by regrip itself; then varied vertex and edge costs (as
+//    learning leaves them), so the colour scale has a range to show. Edge e costs
+//    (e % 3) * 0.5 (edge 0 costs 0, like vertex 0: both at the bottom of the ramp).
 const store = join(out, 'roadmap.db');
 regripOk(['roadmap', 'build', '--seed', '1', '--store', store]);
-// Store format 2 (docs/formats.md): learned costs in their own table, a missing row = 0.
+// Store format 3 (docs/formats.md): learned costs in their own table, a missing row = 0.
 const sql = spawnSync(
   'sqlite3',
-  [store, "insert or replace into costs(kind, id, cost) select 'vertex', id, (id % 7) * 0.25 + id * 0.01 from vertices where id > 0"],
+  [store, "insert or replace into costs(kind, id, cost) select 'vertex', id, (id % 7) * 0.25 + id * 0.01 from vertices where id > 0; " +
+      "insert or replace into costs(kind, id, cost) select 'edge', id, (id % 3) * 0.5 from edges where id % 3 > 0"],
   { encoding: 'utf8' },
 );
 if (sql.status !== 0) throw new Error(`sqlite3: ${sql.stderr}`);

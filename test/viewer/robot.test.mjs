@@ -128,6 +128,7 @@ test('choosing another grasp in the panel recolours the roadmap vertices and the
   }
   assert.ok(pick, 'every grasp has the same feasible vertices: nothing to compare');
   const costColours = await viewer(() => window.regripViewer.vertexColors());
+  const edgeCostColours = await viewer(() => window.regripViewer.edgeColors());
   await page.locator('#zone-arm').selectOption(pick.arm);
   await page.locator('#zone-grasp').selectOption(pick.a);
   await frames();
@@ -135,6 +136,12 @@ test('choosing another grasp in the panel recolours the roadmap vertices and the
   assert.deepEqual([s.colourBy, s.arm, s.grasp], ['zone', pick.arm, pick.a]);
   const coloursA = await viewer(() => window.regripViewer.vertexColors());
   assert.notDeepEqual(coloursA, costColours, 'zone colours equal the cost colours');
+  // Coloured by zone, each edge end takes its vertex's colour.
+  const edgesA = await viewer(() => window.regripViewer.edgeColors());
+  const ids = await viewer(() => window.regripViewer.data.roadmap.edges);
+  ids.forEach((v, k) =>
+    assert.deepEqual(edgesA.slice(3 * k, 3 * k + 3), coloursA.slice(3 * v, 3 * v + 3), `edge end ${k} (vertex ${v})`),
+  );
   assert.match(await page.locator('#legend-title').textContent(), new RegExp(`zone.*${pick.arm}.*${pick.a}`));
   const imageA = await canvasPixels(page);
   await page.locator('#zone-grasp').selectOption(pick.b);
@@ -151,9 +158,10 @@ test('choosing another grasp in the panel recolours the roadmap vertices and the
   for (let v = 0; v < col.length; ++v) if (col[v] > 0) assert.ok(!infeasible.has(rgb(coloursB, v)), `feasible vertex ${v} drawn as infeasible`);
   const changed = changedFraction(imageA, await canvasPixels(page), 4);
   assert.ok(changed > 0.0002, `another grasp changed only ${(changed * 100).toFixed(4)}% of the pixels`);
-  // Back to the cost colours.
+  // Back to the cost colours, edges too.
   await page.locator('#colour-by').selectOption('cost');
   assert.deepEqual(await viewer(() => window.regripViewer.vertexColors()), costColours);
+  assert.deepEqual(await viewer(() => window.regripViewer.edgeColors()), edgeCostColours);
 });
 
 function storeFeasible(vertex, armNames, graspIds) {

@@ -334,7 +334,7 @@ function start(doc, win) {
     counts: () => ({
       objects: data.objects.length,
       roadmapPoints: roadmap ? roadmap.group.children[0].geometry.attributes.position.count : 0,
-      roadmapEdges: roadmap ? roadmap.group.children[1].geometry.index.count / 2 : 0,
+      roadmapEdges: roadmap ? roadmap.group.children[1].geometry.attributes.position.count / 2 : 0,
       pathWaypoints: data.path ? data.path.waypoints.length : 0,
       planPoints: data.plan ? data.plan.times.length : 0,
       robotLinks: robot ? robot.linkCount : 0,
@@ -354,6 +354,8 @@ function start(doc, win) {
     },
     /// The roadmap's vertex colours (linear RGB, flat), as drawn.
     vertexColors: () => (roadmap ? Array.from(roadmap.colors) : []),
+    /// The roadmap's edge colours (linear RGB, flat, both ends of each edge), as drawn.
+    edgeColors: () => (roadmap ? Array.from(roadmap.edgeColors) : []),
     /// Milliseconds spent building the scene and drawing the first frame (for profiling).
     startup: { build: tBuilt - t0, firstFrame: tDrawn - tBuilt },
     ready: true,

@@ -110,7 +110,7 @@ export function buildZones({ doc, data, roadmap, robot, movableGeometry, camera,
       setLegend(`zone z(x, g): ${st.arm} arm, ${st.grasp} [metric]`, 0, max, max > 0 ? null : 'all zero', true);
     } else {
       roadmap.recolor();
-      setLegend('vertex cost', roadmap.range[0], roadmap.range[1], null, false);
+      setLegend('learned cost (vertices, edges)', roadmap.range[0], roadmap.range[1], null, false);
     }
     showGripper();
     invalidate();

@@ -173,10 +173,16 @@ json roadmapJson(const scene::Scene& scene, const std::filesystem::path& file, c
     hi = v == 0 ? c : std::max(hi, c);
   }
   std::vector<int> edges;
+  std::vector<double> edge_costs;  // learned edge costs (docs/learning.md), on the vertices' scale
   edges.reserve(2 * graph.edgeCount());
-  for (const auto& e : graph.edges()) {
-    edges.push_back(e.a);
-    edges.push_back(e.b);
+  edge_costs.reserve(graph.edgeCount());
+  for (int e = 0; e < graph.edgeCount(); ++e) {
+    edges.push_back(graph.edge(e).a);
+    edges.push_back(graph.edge(e).b);
+    const double c = sixDigits(learned.edge[e]);
+    edge_costs.push_back(c);
+    lo = n == 0 && e == 0 ? c : std::min(lo, c);
+    hi = n == 0 && e == 0 ? c : std::max(hi, c);
   }
   json j{{"store", file.string()},
          {"vertex_count", n},
@@ -187,6 +193,7 @@ json roadmapJson(const scene::Scene& scene, const std::filesystem::path& file, c
          {"cost_min", lo},
          {"cost_max", hi},
          {"edges", edges},
+         {"edge_costs", edge_costs},
          {"metadata", store.metadata()},
          {"zones", nullptr}};
   const auto zones = store.loadZones();
