@@ -27,7 +27,7 @@ namespace regrip::app {
 namespace {
 
 struct BenchSolveOptions {
-  std::string puzzle, store, records, evaluation = "sequential";
+  std::string puzzle, robot, store, records, evaluation = "sequential";
   std::vector<std::string> problems{"change", "flip", "dhook", "change_obstacle"};
   std::vector<std::string> ms{"8", "all"};
   int runs = 5, threads = 1, max_paths = 8;
@@ -93,7 +93,7 @@ void benchSolve(const BenchSolveOptions& o) {
 
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
   for (const auto& name : o.problems) scene::validateProblem(pz, pz.problems.get(name));  // bad input before any run
-  const grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz);
+  const grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz, o.robot);
   // As `regrip solve` does: without --store, the puzzle's store in the user cache, built once.
   const std::filesystem::path file = solveStoreOrDefault(o.store, pz, robot, 1);
   auto store = roadmap::RoadmapStore::open(file, pz.scene.geometryHash(), false);
@@ -269,6 +269,7 @@ void addSolveBenchCommands(CLI::App& bench) {
   auto* s = bench.add_subcommand(
       "solve", "the manipulation level as in paper Table I: runs per problem and m from zero learned costs");
   addPuzzleOption(*s, o.puzzle);
+  addRobotOption(*s, o.robot);
   s->add_option("--store", o.store, "roadmap store with zones (default: the one `regrip solve` uses, built once)");
   s->add_option("--problem", o.problems, "problem name(s); default: change flip dhook change_obstacle");
   s->add_option("--runs", o.runs, "runs per problem and m; run r uses seed r")->capture_default_str();

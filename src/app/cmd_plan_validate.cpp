@@ -15,7 +15,7 @@ namespace regrip::app {
 namespace {
 
 struct PlanValidateOptions {
-  std::string puzzle, plan;
+  std::string puzzle, robot, plan;
   bool json = false;
 };
 
@@ -26,7 +26,7 @@ int planValidate(const PlanValidateOptions& o) {
   plan::ValidationReport r;
   try {  // a plan that does not fit the puzzle is bad input: name the plan file
     plan::checkPuzzle(pl, puzzle);
-    const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+    const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz, o.robot);
     const scene::Problem& problem = pz.problems.get(pl.problem);
     const collision::CollisionWorld world = pz.worldFor(problem);
     plan::ValidationInputs in{pr.model, pr.X_WR, &world, problem.start, problem.goal, {}, puzzle, problem.name};
@@ -58,6 +58,7 @@ void addPlanValidateCommand(CLI::App& plan_group) {
   auto* v = plan_group.add_subcommand(
       "validate", "check a plan independently of the planner: collisions, limits, speeds, who holds the object");
   addPuzzleOption(*v, o.puzzle);
+  addRobotOption(*v, o.robot);
   v->add_option("PLAN", o.plan, "plan file (JSON, format regrip-plan/1)")->required();
   v->add_flag("--json", o.json, "print one JSON object: valid, the first violation");
   v->callback([] {

@@ -37,14 +37,14 @@ double quantile(std::vector<double> v, double q) {
 // ---- grasps check -------------------------------------------------------------------
 
 struct GraspsCheckOptions {
-  std::string puzzle;
+  std::string puzzle, robot;
   bool json = false;
   std::uint64_t seed = 1;
 };
 
 int graspsCheck(const GraspsCheckOptions& o) {
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
-  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz, o.robot);
   const auto& model = *pr.model;
   {
     // The robot at home must be clear of the scene, or nothing else means anything.
@@ -109,7 +109,7 @@ int graspsCheck(const GraspsCheckOptions& o) {
 // ---- zones build | info ---------------------------------------------------------------
 
 struct ZonesBuildOptions {
-  std::string puzzle, store;
+  std::string puzzle, robot, store;
   int threads = 0;
   bool all = false;
   std::uint64_t seed = 1;
@@ -126,7 +126,7 @@ void progressBar(std::size_t done, std::size_t total, double seconds) {
 int zonesBuild(const ZonesBuildOptions& o) {
   if (o.threads < 0) throw InputError("", "--threads", "must be >= 0");
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
-  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz, o.robot);
   auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
   const roadmap::Graph graph = store.loadGraph(Metric(pz.scene.metric_length));
   // Zones are computed in the scene alone (paper III-B: offline, after roadmap
@@ -164,16 +164,18 @@ int zonesBuild(const ZonesBuildOptions& o) {
   return 0;
 }
 
-void zonesInfo(const std::string& file, const std::string& puzzle, bool json) {
+void zonesInfo(const std::string& file, const std::string& puzzle, const std::string& robot, bool json) {
   auto store = roadmap::RoadmapStore::openForReading(file);
   const auto zones = store.loadZones();
-  // Arm and grasp names from the puzzle's robot, when it loads.
+  // Arm and grasp names from the puzzle's robot, when it loads; a --robot file
+  // that does not load is an error.
   std::vector<std::string> arm_names;
   try {
     const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(puzzle));
-    const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+    const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz, robot);
     for (const auto& a : pr.model->arms()) arm_names.push_back(a.name);
   } catch (const InputError&) {
+    if (!robot.empty()) throw;
   }
   const std::vector<double> edges{0.0, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1};
   std::map<int, std::vector<double>> by_arm;
@@ -237,7 +239,7 @@ void zonesInfo(const std::string& file, const std::string& puzzle, bool json) {
 // ---- bench ik ---------------------------------------------------------------------------
 
 struct BenchIkOptions {
-  std::string puzzle, arm = "left";
+  std::string puzzle, robot, arm = "left";
   int poses = 10000;
   std::uint64_t seed = 1;
   bool json = false;
@@ -254,7 +256,7 @@ nlohmann::json summary(const std::vector<double>& us, int ok, long iterations) {
 void benchIk(const BenchIkOptions& o) {
   if (o.poses < 1) throw InputError("", "--poses", "must be at least 1");
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
-  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz, o.robot);
   const int a = pr.model->armIndex(o.arm);
   if (a < 0) throw InputError("", "--arm", "robot '" + pr.model->name() + "' has no arm '" + o.arm + "'");
   const auto& chain = pr.model->arm(a).chain;
@@ -316,6 +318,12 @@ void benchIk(const BenchIkOptions& o) {
 
 }  // namespace
 
+CLI::Option* addRobotOption(CLI::App& cmd, std::string& file) {
+  return cmd.add_option("--robot", file,
+                        "robot file (docs/robot.md): which robot and where it stands; default: the puzzle's robot.yaml "
+                        "(the bundled puzzle also has robot_side.yaml, docs/solve.md)");
+}
+
 void addRobotCommands(CLI::App& app) {
   auto* gr = app.add_subcommand("grasps", "grasp sets (paper section III-B)");
   gr->require_subcommand(1);
@@ -323,6 +331,7 @@ void addRobotCommands(CLI::App& app) {
   auto* check =
       gr->add_subcommand("check", "per problem: which grasps are feasible for which arm at the start and at the goal");
   addPuzzleOption(*check, gc.puzzle);
+  addRobotOption(*check, gc.robot);
   check->add_flag("--json", gc.json, "print the report as JSON");
   check->add_option("--seed", gc.seed, "seed of the IK restarts")->capture_default_str();
   check->callback([] {
@@ -337,6 +346,7 @@ void addRobotCommands(CLI::App& app) {
       "build",
       "compute the zones of every roadmap vertex whose edges changed (all of them for a new grasp set or robot)");
   addPuzzleOption(*build, zb.puzzle);
+  addRobotOption(*build, zb.robot);
   build->add_option("--store", zb.store, "roadmap store (SQLite file, from `regrip roadmap build`)")->required();
   build->add_option("--threads", zb.threads, "worker threads (0: all cores)")->capture_default_str();
   build->add_flag("--all", zb.all, "recompute every vertex");
@@ -345,13 +355,14 @@ void addRobotCommands(CLI::App& app) {
     const int rc = zonesBuild(zb);
     if (rc != 0) std::exit(rc);
   });
-  static std::string info_store, info_puzzle;
+  static std::string info_store, info_puzzle, info_robot;
   static bool info_json = false;
   auto* info = zn->add_subcommand("info", "per arm: feasible (vertex, grasp) pairs and a histogram of zone lengths");
   info->add_option("--store", info_store, "roadmap store")->required();
   addPuzzleOption(*info, info_puzzle);
+  addRobotOption(*info, info_robot);
   info->add_flag("--json", info_json, "print as JSON");
-  info->callback([] { zonesInfo(info_store, info_puzzle, info_json); });
+  info->callback([] { zonesInfo(info_store, info_puzzle, info_robot, info_json); });
 }
 
 void addRobotBenchCommands(CLI::App& bench) {
@@ -359,6 +370,7 @@ void addRobotBenchCommands(CLI::App& bench) {
   auto* ik =
       bench.add_subcommand("ik", "IK success rate and time per solve, cold and tracking, on random reachable poses");
   addPuzzleOption(*ik, o.puzzle);
+  addRobotOption(*ik, o.robot);
   ik->add_option("--poses", o.poses, "number of poses (each mode)")->capture_default_str();
   ik->add_option("--arm", o.arm, "arm name")->capture_default_str();
   ik->add_option("--seed", o.seed, "seed of the pose generator and the restarts")->capture_default_str();

@@ -18,7 +18,7 @@ namespace regrip::app {
 namespace {
 
 struct SolveOptions {
-  std::string puzzle, store, problem, m = "8", out, evaluation = "sequential";
+  std::string puzzle, robot, store, problem, m = "8", out, evaluation = "sequential";
   bool learn = false, json = false;
   std::uint64_t seed = 1;
   double time_s = 120;
@@ -61,7 +61,7 @@ int solveCommand(const SolveOptions& o) {
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
   const scene::Problem& problem = pz.problems.get(o.problem);
   scene::validateProblem(pz, problem);
-  const grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz);
+  const grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz, o.robot);
   const std::filesystem::path file = solveStoreOrDefault(o.store, pz, robot, o.seed);
   auto store = roadmap::RoadmapStore::open(file, pz.scene.geometryHash(), false);
   auto qs = manipulation::loadQueryStore(store, pz, robot);
@@ -121,7 +121,7 @@ manipulation::Evaluation parseEvaluationOption(const std::string& name) {
 std::filesystem::path solveStoreOrDefault(const std::string& store, const scene::Puzzle& puzzle,
                                           const grasps::PuzzleRobot& robot, std::uint64_t seed) {
   if (!store.empty()) return store;
-  const std::filesystem::path file = manipulation::defaultStorePath(puzzle);
+  const std::filesystem::path file = manipulation::defaultStorePath(puzzle, robot.file);
   InterruptGuard guard;
   const auto st = manipulation::prepareStore(
       puzzle, robot, file, seed, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); },
@@ -149,9 +149,10 @@ void addSolveCommands(CLI::App& app) {
   auto* s = app.add_subcommand("solve",
                                "plan the robot: object path, grasp sequence with hand-offs, arm motions (paper III-D)");
   addPuzzleOption(*s, o.puzzle);
+  addRobotOption(*s, o.robot);
   s->add_option("--problem", o.problem, "problem name")->required();
   s->add_option("--store", o.store,
-                "roadmap store with zones (default: one for the puzzle in the user cache, built once)");
+                "roadmap store with zones (default: one for the puzzle and robot file in the user cache, built once)");
   s->add_option("--m", o.m, "grasps tested per selection before any other: a number, or 'all' (paper: 8)")
       ->capture_default_str();
   s->add_flag("--learn", o.learn,

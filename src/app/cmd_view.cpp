@@ -21,7 +21,7 @@ namespace regrip::app {
 namespace {
 
 struct ViewOptions {
-  std::string puzzle, store, problem, path, plan, out, png, at = "0", zone, frame = "scene";
+  std::string puzzle, robot_file, store, problem, path, plan, out, png, at = "0", zone, frame = "scene";
   std::vector<std::string> joints;
   bool robot = false, no_robot = false;
   int width = 800, height = 600;
@@ -69,13 +69,14 @@ void view(const ViewOptions& o) {
   if (in.problem) (void)in.puzzle.problems.get(*in.problem);  // unknown name: InputError now
   if (!o.store.empty()) in.store = o.store;
   // The robot: drawn by default when the puzzle has a robot.yaml; --robot insists on
-  // it, --no-robot leaves it out (its arm and grasp names still label the zones).
+  // it, --robot FILE draws that robot file's instead (another placement), --no-robot
+  // leaves it out (its arm and grasp names still label the zones).
   if (o.robot && o.no_robot) throw InputError("", "--robot", "give --robot or --no-robot, not both");
-  const bool has_robot = std::filesystem::exists(in.puzzle.dir / "robot.yaml");
-  if (o.robot && !has_robot)
-    throw InputError((in.puzzle.dir / "robot.yaml").string(), "", "--robot: the puzzle has no robot.yaml");
+  const std::filesystem::path robot_file = grasps::puzzleRobotFile(in.puzzle, o.robot_file);
+  const bool has_robot = !o.robot_file.empty() || std::filesystem::exists(robot_file);
+  if (o.robot && !has_robot) throw InputError(robot_file.string(), "", "--robot: the puzzle has no robot.yaml");
   if (has_robot) {
-    in.robot = grasps::loadPuzzleRobot(in.puzzle);
+    in.robot = grasps::loadPuzzleRobot(in.puzzle, o.robot_file);
     in.show_robot = !o.no_robot;
   }
   if (!o.joints.empty() && in.plan)
@@ -124,7 +125,12 @@ void addViewCommands(CLI::App& app) {
   v->add_option("--plan", o.plan,
                 "whole two-arm plan to play (regrip-plan/1, docs/formats.md): both arms, the object, who holds it; "
                 "its problem is shown");
-  v->add_flag("--robot", o.robot, "draw the robot's collision bodies (the default when the puzzle has a robot.yaml)");
+  // --robot alone insists on drawing the puzzle's robot (as before --robot took a file).
+  static CLI::Option* robot = nullptr;
+  robot = v->add_option("--robot", o.robot_file,
+                        "draw the robot's collision bodies (the default when the puzzle has a robot.yaml); with FILE, "
+                        "the robot of that robot file (docs/robot.md) instead of the puzzle's robot.yaml")
+              ->expected(0, 1);
   v->add_flag("--no-robot", o.no_robot, "leave the robot out");
   v->add_option("--joints", o.joints,
                 "robot joints: ARM=q1,...,q7 (an arm's chain, base to tip) or JOINT=value (a URDF joint); "
@@ -146,7 +152,10 @@ void addViewCommands(CLI::App& app) {
       ->capture_default_str();
   v->add_option("--width", o.width, "--png width [px]")->capture_default_str()->check(CLI::Range(64, 4096));
   v->add_option("--height", o.height, "--png height [px]")->capture_default_str()->check(CLI::Range(64, 4096));
-  v->callback([] { view(o); });
+  v->callback([] {
+    o.robot = robot->count() > 0;
+    view(o);
+  });
 }
 
 }  // namespace regrip::app

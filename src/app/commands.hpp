@@ -15,6 +15,11 @@ namespace regrip::app {
 /// The --puzzle option shared by commands: the puzzle directory, default bundled.
 void addPuzzleOption(CLI::App& cmd, std::string& dir);
 std::filesystem::path puzzleDirOrDefault(const std::string& dir);
+/// The --robot FILE option of every command that loads the robot: a robot file
+/// (docs/robot.md) instead of <puzzle>/robot.yaml, e.g. the puzzle's second
+/// placement robot_side.yaml. Pass the string to grasps::loadPuzzleRobot (empty:
+/// the puzzle's own); solveStoreOrDefault names the default store after it.
+CLI::Option* addRobotOption(CLI::App& cmd, std::string& file);
 
 void addSceneCommands(CLI::App& app);         // cmd_scene.cpp: scene check | export
 void addBenchCommands(CLI::App& app);         // cmd_bench.cpp: bench ompl | object (+ addRobotBenchCommands)
@@ -32,7 +37,8 @@ void addSolveBenchCommands(CLI::App& bench);  // cmd_bench_solve.cpp: bench solv
 int parseMOption(const std::string& m);
 /// --evaluation: "sequential" or "lockstep". @throws InputError naming --evaluation.
 manipulation::Evaluation parseEvaluationOption(const std::string& name);
-/// --store, or (when empty) the puzzle's store in the user cache, grown and given
+/// --store, or (when empty) the store of the puzzle and robot file in the user cache
+/// (manipulation::defaultStorePath(puzzle, robot.file)), grown and given
 /// zones once with progress on stderr (manipulation::prepareStore); Ctrl-C there
 /// ends the process with status 130, the store keeping what was committed.
 std::filesystem::path solveStoreOrDefault(const std::string& store, const scene::Puzzle& puzzle,

@@ -19,9 +19,13 @@ fs::path bundledRobotsDir() {
   return fs::path(REGRIP_DATA_DIR) / "robots";
 }
 
-PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle) {
+fs::path puzzleRobotFile(const scene::Puzzle& puzzle, const fs::path& robot_file) {
+  return robot_file.empty() ? puzzle.dir / "robot.yaml" : robot_file;
+}
+
+PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_file) {
   PuzzleRobot pr;
-  pr.file = puzzle.dir / "robot.yaml";
+  pr.file = puzzleRobotFile(puzzle, robot_file);
   const Reader top = Reader::loadFile(pr.file.string());
   top.onlyKeys({"format", "robot", "urdf", "groups", "package_path", "base_pose"});
   const std::string f = top["format"].string();
@@ -31,9 +35,10 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle) {
   if (!puzzle.scene.robot.empty() && puzzle.scene.robot != name)
     top["robot"].fail("names robot '" + name + "' but " + puzzle.scene.file.string() + " is for robot '" +
                       puzzle.scene.robot + "'");
-  // Paths are relative to robot.yaml's directory; without them the bundled robot
-  // directory data/robots/<robot>/ holds <robot>.urdf and groups.yaml.
-  const fs::path dir = puzzle.dir;
+  // Paths are relative to the robot file's directory (the puzzle's for robot.yaml);
+  // without them the bundled robot directory data/robots/<robot>/ holds <robot>.urdf
+  // and groups.yaml.
+  const fs::path dir = pr.file.parent_path();
   const fs::path urdf = top.has("urdf") ? dir / top["urdf"].string() : bundledRobotsDir() / name / (name + ".urdf");
   const fs::path groups = top.has("groups") ? dir / top["groups"].string() : bundledRobotsDir() / name / "groups.yaml";
   robot::LoadOptions opts;

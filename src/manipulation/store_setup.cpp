@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "regrip/core/error.hpp"
+#include "regrip/core/hash.hpp"
 #include "regrip/grasps/zone_store.hpp"
 #include "regrip/ompl_support/seed.hpp"
 #include "regrip/roadmap/grow_session.hpp"
@@ -10,7 +11,16 @@
 
 namespace regrip::manipulation {
 
-std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle) {
+namespace {
+// The same file however it is named (relative, through "..", a symbolic link).
+std::filesystem::path identity(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto c = std::filesystem::weakly_canonical(std::filesystem::absolute(file), ec);
+  return ec ? std::filesystem::absolute(file).lexically_normal() : c;
+}
+}  // namespace
+
+std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file) {
   std::filesystem::path cache;
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
     cache = x;
@@ -18,7 +28,14 @@ std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle) {
     cache = std::filesystem::path(h) / ".cache";
   else
     cache = ".cache";
-  return cache / "regrip" / (puzzle.scene.name + "-" + puzzle.scene.geometryHash() + ".db");
+  std::string name = puzzle.scene.name + "-" + puzzle.scene.geometryHash();
+  // The puzzle's own robot keeps the name stores had before robot files could be
+  // chosen (existing caches stay in use).
+  if (!robot_file.empty() && identity(robot_file) != identity(puzzle.dir / "robot.yaml")) {
+    const std::string id = Fnv1a().add(identity(robot_file).string()).hex();
+    name.append("-").append(robot_file.stem().string()).append("-").append(id, 0, 8);
+  }
+  return cache / "regrip" / (name + ".db");
 }
 
 StoreSetupStatus prepareStore(const scene::Puzzle& puzzle, const grasps::PuzzleRobot& robot,

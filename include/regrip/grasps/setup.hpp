@@ -18,10 +18,17 @@ struct PuzzleRobot {
   GraspSet grasps;
 };
 
-/// Reads <puzzle dir>/robot.yaml, the robot it names and <puzzle dir>/grasps.yaml,
-/// and checks them against each other and against the scene (robot name, object).
-/// @throws InputError naming the file and the field.
-PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle);
+/// Reads the robot file (empty: <puzzle dir>/robot.yaml, the puzzle's own
+/// placement), the robot it names and <puzzle dir>/grasps.yaml, and checks them
+/// against each other and against the scene (robot name, object). Paths in the
+/// robot file are relative to its own directory. Another robot file places the
+/// same or another robot elsewhere (data/puzzles/ring_card/robot_side.yaml;
+/// docs/robot.md, "Placements").
+/// @throws InputError naming the file and the field (a missing file too).
+PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
+
+/// The robot file loadPuzzleRobot reads: `robot_file`, or <puzzle dir>/robot.yaml when empty.
+std::filesystem::path puzzleRobotFile(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
 
 /// The bundled robots' directory (data/robots).
 std::filesystem::path bundledRobotsDir();

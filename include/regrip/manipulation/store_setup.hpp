@@ -19,9 +19,14 @@
 
 namespace regrip::manipulation {
 
-/// <cache>/regrip/<scene name>-<geometry hash>.db, <cache> = $XDG_CACHE_HOME, else
-/// $HOME/.cache, else ./.cache.
-std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle);
+/// <cache>/regrip/<scene name>-<geometry hash>.db for the puzzle's own robot.yaml
+/// (`robot_file` empty or that very file), else
+/// <cache>/regrip/<scene name>-<geometry hash>-<robot file stem>-<8 hex digits>.db,
+/// the hex digits hashing the robot file's absolute, normalised path: one store per
+/// robot file, so switching placements does not recompute the zones of the other
+/// (their inputs hash includes the robot file; docs/solve.md, "Stores").
+/// <cache> = $XDG_CACHE_HOME, else $HOME/.cache, else ./.cache.
+std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
 
 /// Progress lines for people (stderr in the CLI).
 using SetupReport = std::function<void(const std::string& line)>;
