@@ -142,4 +142,23 @@ TEST_F(SolveCli, BadInputIsStatusTwoNamingTheField) {
   EXPECT_NE(r.out.find("time"), std::string::npos) << r.out;
 }
 
+// --robot FILE (another placement, docs/solve.md): a missing or malformed robot
+// file is bad input naming the file, for every command that loads the robot.
+TEST_F(SolveCli, ABadRobotFileIsStatusTwoNamingTheFile) {
+  const std::string missing = (dir_ / "missing_robot.yaml").string();
+  const auto bad = dir_ / "bad_robot.yaml";
+  std::ofstream(bad) << "format: regrip-robot/1\nrobot: pr2_arms\nbase_pose: {p: [0, 0.75\n";
+  for (const std::string& file : {missing, bad.string()})
+    for (const std::string& cmd :
+         {"solve --problem change", "grasps check", "zones build --store " + (dir_ / "s.db").string(),
+          "bench solve --problem change --runs 1",
+          "view -o " + (dir_ / "v.html").string(), "bench ik --poses 1"}) {
+      const auto r = run(dir_ / "cache", cmd + " --robot " + file);
+      EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
+      EXPECT_NE(r.out.find(file), std::string::npos) << cmd << ": " << r.out;
+    }
+  // Nothing was built in the cache for a robot that does not load.
+  EXPECT_FALSE(fs::exists(dir_ / "cache" / "regrip"));
+}
+
 }  // namespace

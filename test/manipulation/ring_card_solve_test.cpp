@@ -6,7 +6,10 @@
 
 #include "regrip/grasps/setup.hpp"
 #include "regrip/grasps/zones.hpp"
+#include "regrip/core/error.hpp"
+#include "regrip/grasps/feasibility.hpp"
 #include "regrip/manipulation/solve.hpp"
+#include "regrip/object_planning/object_query.hpp"
 #include "regrip/ompl_support/seed.hpp"
 #include "regrip/plan/validate.hpp"
 #include "regrip/roadmap/grow_session.hpp"
@@ -15,64 +18,92 @@
 namespace regrip::manipulation {
 namespace {
 
+// One robot placement of the puzzle and its zones on the shared roadmap.
+struct Placement {
+  grasps::PuzzleRobot robot;
+  grasps::ZoneTable zones;
+};
+
 class RingCardRobotSolve : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    if (puzzle_) return;  // one set-up for both suites of this file
+    if (puzzle_) return;  // one set-up for every suite of this file
     ompl_support::seedOmpl(1);
     puzzle_ = new scene::Puzzle(scene::loadPuzzle(scene::bundledPuzzleDir()));
-    robot_ = new grasps::PuzzleRobot(grasps::loadPuzzleRobot(*puzzle_));
     const auto world = puzzle_->scene.world();
     graph_ = new roadmap::Graph(world.metric());
     roadmap::GrowQueries q;
     q.file = (scene::bundledPuzzleDir() / "queries.yaml").string();
     q.chains = scene::loadQueries(q.file);
     roadmap::growRoadmap(world, roadmap::GrowParams{}, *graph_, q);
-    const grasps::GraspChecker checker(robot_->model, robot_->X_WR, world, robot_->grasps);
-    const auto z = grasps::computeZones(checker, *graph_, {});
-    zones_ = new grasps::ZoneTable(grasps::ZoneTable::fromRecords(
-        z.records, graph_->vertexCount(), int(robot_->model->arms().size()), int(robot_->grasps.grasps.size())));
+    front_ = new Placement(place({}));
+    robot_ = &front_->robot;
+    zones_ = &front_->zones;
   }
   static void TearDownTestSuite() {
-    delete zones_;
+    delete far_;
+    delete front_;
     delete graph_;
-    delete robot_;
     delete puzzle_;
+    far_ = front_ = nullptr;
+    robot_ = nullptr;
     zones_ = nullptr;
     graph_ = nullptr;
-    robot_ = nullptr;
     puzzle_ = nullptr;
   }
 
-  static SolveResult solveProblem(const std::string& name, const SolveParams& params = {}) {
-    const scene::Problem& problem = puzzle_->problems.get(name);
-    roadmap::LearnedCosts costs = roadmap::LearnedCosts::zeros(*graph_);
-    return solve({*puzzle_, problem, *robot_, *graph_, *zones_}, costs, params);
+  /// The robot of `file` (empty: robot.yaml) with its zones on the roadmap.
+  static Placement place(const std::filesystem::path& file) {
+    grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(*puzzle_, file);
+    const grasps::GraspChecker checker(robot.model, robot.X_WR, puzzle_->scene.world(), robot.grasps);
+    const auto z = grasps::computeZones(checker, *graph_, {});
+    auto zones = grasps::ZoneTable::fromRecords(z.records, graph_->vertexCount(), int(robot.model->arms().size()),
+                                                int(robot.grasps.grasps.size()));
+    return {std::move(robot), std::move(zones)};
+  }
+  static std::filesystem::path farFile() { return scene::bundledPuzzleDir() / "robot_far.yaml"; }
+  /// The second placement (robot_far.yaml) with its zones, made on first use.
+  static const Placement& far() {
+    if (!far_) far_ = new Placement(place(farFile()));
+    return *far_;
   }
 
-  static plan::ValidationReport validate(const plan::Plan& p, const std::string& name) {
+  static SolveResult solveProblem(const std::string& name, const SolveParams& params = {},
+                                  const Placement* at = nullptr) {
+    const Placement& pl = at ? *at : *front_;
+    const scene::Problem& problem = puzzle_->problems.get(name);
+    roadmap::LearnedCosts costs = roadmap::LearnedCosts::zeros(*graph_);
+    return solve({*puzzle_, problem, pl.robot, *graph_, pl.zones}, costs, params);
+  }
+
+  static plan::ValidationReport validate(const plan::Plan& p, const std::string& name,
+                                         const grasps::PuzzleRobot* robot = nullptr) {
+    const grasps::PuzzleRobot& pr = robot ? *robot : *robot_;
     const scene::Problem& problem = puzzle_->problems.get(name);
     const auto world = puzzle_->worldFor(problem);
     plan::ValidationInputs in;
-    in.model = robot_->model;
-    in.X_WR = robot_->X_WR;
+    in.model = pr.model;
+    in.X_WR = pr.X_WR;
     in.world = &world;
     in.start = problem.start;
     in.goal = problem.goal;
-    for (const auto& g : robot_->grasps.grasps) in.grasps[g.id] = g.grasp_pose;
+    for (const auto& g : pr.grasps.grasps) in.grasps[g.id] = g.grasp_pose;
     in.puzzle = {puzzle_->scene.name, puzzle_->scene.geometryHash()};
     in.problem = problem.name;
     return plan::validatePlan(p, in);
   }
 
   static scene::Puzzle* puzzle_;
-  static grasps::PuzzleRobot* robot_;
   static roadmap::Graph* graph_;
-  static grasps::ZoneTable* zones_;
+  static Placement *front_, *far_;
+  static grasps::PuzzleRobot* robot_;  // front_'s
+  static grasps::ZoneTable* zones_;    // front_'s
 };
 scene::Puzzle* RingCardRobotSolve::puzzle_ = nullptr;
-grasps::PuzzleRobot* RingCardRobotSolve::robot_ = nullptr;
 roadmap::Graph* RingCardRobotSolve::graph_ = nullptr;
+Placement* RingCardRobotSolve::front_ = nullptr;
+Placement* RingCardRobotSolve::far_ = nullptr;
+grasps::PuzzleRobot* RingCardRobotSolve::robot_ = nullptr;
 grasps::ZoneTable* RingCardRobotSolve::zones_ = nullptr;
 
 // Who holds at each point, as the list of arm names.
@@ -120,6 +151,97 @@ TEST_F(RingCardRobotSolve, MAllAndMEightBothSolveChange) {
   ASSERT_TRUE(b.solved()) << b.outcome.reason;
   // m = 8 tests at most as many grasps as m = all on the same first path.
   EXPECT_LE(b.grasps_tested, a.grasps_tested);
+}
+
+// ---- the second placement: hand-offs as in the paper (docs/robot.md, "Placements") ----
+
+/// How far one arm alone carries the ring along the object path `solve` takes
+/// first (the lazy planner's from zero costs): the longest followPath from the
+/// path's start over every grasp of the arm feasible there (each tried with
+/// several IK seeds, so one unlucky IK solution at the start does not decide), and
+/// whether one of them reached the goal.
+struct SingleArmCarry {
+  double path_length = 0;
+  std::vector<double> furthest;  ///< per arm [metric units]; 0 when no grasp is feasible at the start
+  std::vector<int> feasible_at_start;
+  std::vector<bool> reaches_goal;
+};
+
+SingleArmCarry singleArmCarry(const scene::Puzzle& puzzle, const std::string& name, const roadmap::Graph& graph,
+                              const grasps::PuzzleRobot& robot) {
+  const scene::Problem& problem = puzzle.problems.get(name);
+  const object_planning::ProblemWorlds worlds(puzzle, problem);
+  roadmap::LearnedCosts costs = roadmap::LearnedCosts::zeros(graph);
+  const auto q = object_planning::runObjectQuery(worlds, problem, graph, costs, SolveParams{}.object, false);
+  REGRIP_CHECK(q.plan.solved(), "the lazy planner finds the object path of " + name);
+  const grasps::GraspChecker checker(robot.model, robot.X_WR, worlds.full, robot.grasps);
+  grasps::GraspWorkspace ws(checker);
+  SingleArmCarry out;
+  out.path_length = pathLength(checker.metric(), q.path);
+  const int arms = int(robot.model->arms().size());
+  out.furthest.assign(arms, 0.0);
+  out.feasible_at_start.assign(arms, 0);
+  out.reaches_goal.assign(arms, false);
+  for (int a = 0; a < arms; ++a)
+    for (int g : robot.grasps.forArm(robot.model->arm(a).name)) {
+      bool feasible = false;
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        Rng rng(grasps::zoneSeed(seed, 0, a, g));
+        const auto f = grasps::followPath(checker, ws, a, g, q.path, 0.0, rng);
+        if (f.distance == 0 && f.stop != grasps::Stop::kEndOfPath && f.states == 0) continue;  // infeasible here
+        feasible = true;
+        out.furthest[a] = std::max(out.furthest[a], f.distance);
+        if (f.stop == grasps::Stop::kEndOfPath) out.reaches_goal[a] = true;
+      }
+      out.feasible_at_start[a] += feasible;
+    }
+  return out;
+}
+
+std::string describe(const SingleArmCarry& c) {
+  std::string s = "path length " + std::to_string(c.path_length);
+  for (std::size_t a = 0; a < c.furthest.size(); ++a)
+    s += "; arm " + std::to_string(a) + ": " + std::to_string(c.feasible_at_start[a]) +
+         " grasps feasible at the start, furthest " + std::to_string(c.furthest[a]) +
+         (c.reaches_goal[a] ? " (reaches the goal)" : "");
+  return s;
+}
+
+class FarPlacement : public RingCardRobotSolve, public ::testing::WithParamInterface<const char*> {};
+
+// 0.2 m farther from the card than robot.yaml, an arm is nearly stretched at the
+// ring (shoulders 0.85 m from it, reach about 1.0 m): it holds the ring only with
+// its tool pointing roughly away from the shoulder, and the ring's quarter turn
+// (change) or half turn (flip, dhook) takes every grasp out of that cone before
+// the goal (robot_far.yaml). So every solution hands off.
+TEST_P(FarPlacement, NoSingleArmCarriesTheRingToTheGoal) {
+  const auto c = singleArmCarry(*puzzle_, GetParam(), *graph_, grasps::loadPuzzleRobot(*puzzle_, farFile()));
+  int feasible = 0;
+  for (std::size_t a = 0; a < c.furthest.size(); ++a) {
+    feasible += c.feasible_at_start[a];
+    EXPECT_FALSE(c.reaches_goal[a]) << describe(c);
+    EXPECT_LT(c.furthest[a], c.path_length) << describe(c);
+  }
+  EXPECT_GT(feasible, 0) << "some arm must pick the ring up: " << describe(c);
+}
+
+INSTANTIATE_TEST_SUITE_P(RingCard, FarPlacement, ::testing::Values("change", "flip", "dhook"),
+                         [](const auto& info) { return std::string(info.param); });
+
+// The contrast (issue 10): in front of the card, one arm carries the ring
+// through `change` alone.
+TEST_F(RingCardRobotSolve, InFrontOneArmCarriesTheRingThroughChange) {
+  const auto c = singleArmCarry(*puzzle_, "change", *graph_, *robot_);
+  EXPECT_TRUE(std::find(c.reaches_goal.begin(), c.reaches_goal.end(), true) != c.reaches_goal.end()) << describe(c);
+}
+
+TEST_F(RingCardRobotSolve, FarPlacementSolvesChangeWithAHandOff) {
+  const auto r = solveProblem("change", {}, &far());
+  ASSERT_TRUE(r.solved()) << r.outcome.reason;
+  expectWellFormed(r.plan, r);
+  EXPECT_GE(r.switches, 2);  // the first grasp and at least one hand-off
+  const auto v = validate(r.plan, "change", &far().robot);
+  EXPECT_TRUE(v.valid) << v.str();
 }
 
 }  // namespace
