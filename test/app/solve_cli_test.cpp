@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "regrip/roadmap/store.hpp"
 #include "regrip/scene/scene.hpp"
@@ -148,11 +149,10 @@ TEST_F(SolveCli, ABadRobotFileIsStatusTwoNamingTheFile) {
   const std::string missing = (dir_ / "missing_robot.yaml").string();
   const auto bad = dir_ / "bad_robot.yaml";
   std::ofstream(bad) << "format: regrip-robot/1\nrobot: pr2_arms\nbase_pose: {p: [0, 0.75\n";
-  for (const std::string& file : {missing, bad.string()})
-    for (const std::string& cmd :
-         {"solve --problem change", "grasps check", "zones build --store " + (dir_ / "s.db").string(),
-          "bench solve --problem change --runs 1",
-          "view -o " + (dir_ / "v.html").string(), "bench ik --poses 1"}) {
+  for (const std::string& file : std::vector<std::string>{missing, bad.string()})
+    for (const std::string& cmd : std::vector<std::string>{
+             "solve --problem change", "grasps check", "zones build --store " + (dir_ / "s.db").string(),
+             "bench solve --problem change --runs 1", "view -o " + (dir_ / "v.html").string(), "bench ik --poses 1"}) {
       const auto r = run(dir_ / "cache", cmd + " --robot " + file);
       EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
       EXPECT_NE(r.out.find(file), std::string::npos) << cmd << ": " << r.out;

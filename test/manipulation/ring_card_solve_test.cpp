@@ -4,10 +4,10 @@
 // (plan/validate.hpp), which never calls the search's feasibility code.
 #include <gtest/gtest.h>
 
-#include "regrip/grasps/setup.hpp"
-#include "regrip/grasps/zones.hpp"
 #include "regrip/core/error.hpp"
 #include "regrip/grasps/feasibility.hpp"
+#include "regrip/grasps/setup.hpp"
+#include "regrip/grasps/zones.hpp"
 #include "regrip/manipulation/solve.hpp"
 #include "regrip/object_planning/object_query.hpp"
 #include "regrip/ompl_support/seed.hpp"
