@@ -15,8 +15,8 @@
 # so every solution hands off; the three still solve (docs/benchmarks.md §7).
 # Tried and rejected: the robot at the card's side (base at x = -0.55 or +0.55,
 # facing it): the ring's axis then points at the robot and its turns are wrist
-# rolls, one grasp carries `change` and `flip`. Farther than about 0.8 m, `dhook`
-# no longer solves (few grasps feasible at its start).
+# rolls, one grasp carries `change` and `flip`. With the base at 0.80 or 0.85 m,
+# `dhook` no longer solves (2-4 grasps per arm feasible at its start).
 format: regrip-robot/1
 robot: pr2_arms
 urdf: ../../robots/pr2_arms/pr2_arms.urdf
