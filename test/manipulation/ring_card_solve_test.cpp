@@ -36,9 +36,6 @@ class RingCardRobotSolve : public ::testing::Test {
     q.file = (scene::bundledPuzzleDir() / "queries.yaml").string();
     q.chains = scene::loadQueries(q.file);
     roadmap::growRoadmap(world, roadmap::GrowParams{}, *graph_, q);
-    front_ = new Placement(place({}));
-    robot_ = &front_->robot;
-    zones_ = &front_->zones;
   }
   static void TearDownTestSuite() {
     delete far_;
@@ -46,8 +43,6 @@ class RingCardRobotSolve : public ::testing::Test {
     delete graph_;
     delete puzzle_;
     far_ = front_ = nullptr;
-    robot_ = nullptr;
-    zones_ = nullptr;
     graph_ = nullptr;
     puzzle_ = nullptr;
   }
@@ -61,6 +56,12 @@ class RingCardRobotSolve : public ::testing::Test {
                                                 int(robot.grasps.grasps.size()));
     return {std::move(robot), std::move(zones)};
   }
+  /// robot.yaml's placement with its zones, made on first use (the carry tests
+  /// need no zones: ctest runs every test in its own process).
+  static const Placement& front() {
+    if (!front_) front_ = new Placement(place({}));
+    return *front_;
+  }
   static std::filesystem::path farFile() { return scene::bundledPuzzleDir() / "robot_far.yaml"; }
   /// The second placement (robot_far.yaml) with its zones, made on first use.
   static const Placement& far() {
@@ -70,7 +71,7 @@ class RingCardRobotSolve : public ::testing::Test {
 
   static SolveResult solveProblem(const std::string& name, const SolveParams& params = {},
                                   const Placement* at = nullptr) {
-    const Placement& pl = at ? *at : *front_;
+    const Placement& pl = at ? *at : front();
     const scene::Problem& problem = puzzle_->problems.get(name);
     roadmap::LearnedCosts costs = roadmap::LearnedCosts::zeros(*graph_);
     return solve({*puzzle_, problem, pl.robot, *graph_, pl.zones}, costs, params);
@@ -78,7 +79,7 @@ class RingCardRobotSolve : public ::testing::Test {
 
   static plan::ValidationReport validate(const plan::Plan& p, const std::string& name,
                                          const grasps::PuzzleRobot* robot = nullptr) {
-    const grasps::PuzzleRobot& pr = robot ? *robot : *robot_;
+    const grasps::PuzzleRobot& pr = robot ? *robot : front().robot;
     const scene::Problem& problem = puzzle_->problems.get(name);
     const auto world = puzzle_->worldFor(problem);
     plan::ValidationInputs in;
@@ -96,15 +97,11 @@ class RingCardRobotSolve : public ::testing::Test {
   static scene::Puzzle* puzzle_;
   static roadmap::Graph* graph_;
   static Placement *front_, *far_;
-  static grasps::PuzzleRobot* robot_;  // front_'s
-  static grasps::ZoneTable* zones_;    // front_'s
 };
 scene::Puzzle* RingCardRobotSolve::puzzle_ = nullptr;
 roadmap::Graph* RingCardRobotSolve::graph_ = nullptr;
 Placement* RingCardRobotSolve::front_ = nullptr;
 Placement* RingCardRobotSolve::far_ = nullptr;
-grasps::PuzzleRobot* RingCardRobotSolve::robot_ = nullptr;
-grasps::ZoneTable* RingCardRobotSolve::zones_ = nullptr;
 
 // Who holds at each point, as the list of arm names.
 std::vector<std::string> holders(const plan::PlanPoint& p) {
@@ -231,7 +228,7 @@ INSTANTIATE_TEST_SUITE_P(RingCard, FarPlacement, ::testing::Values("change", "fl
 // The contrast (issue 10): in front of the card, one arm carries the ring
 // through `change` alone.
 TEST_F(RingCardRobotSolve, InFrontOneArmCarriesTheRingThroughChange) {
-  const auto c = singleArmCarry(*puzzle_, "change", *graph_, *robot_);
+  const auto c = singleArmCarry(*puzzle_, "change", *graph_, grasps::loadPuzzleRobot(*puzzle_));
   EXPECT_TRUE(std::find(c.reaches_goal.begin(), c.reaches_goal.end(), true) != c.reaches_goal.end()) << describe(c);
 }
 
