@@ -29,7 +29,7 @@ struct BenchStore {
 /// benchmarks do, as `regrip solve` does -- and opens --store, or without it the
 /// store `regrip solve` uses, built once (solveStoreOrDefault).
 /// @throws InputError for bad input.
-BenchStore openBenchStore(const std::string& puzzle_dir, const std::string& store,
+BenchStore openBenchStore(const std::string& puzzle_dir, const std::string& robot_file, const std::string& store,
                           const std::vector<std::string>& problems);
 
 /// "8", "all".

@@ -18,7 +18,7 @@ namespace regrip::app {
 namespace {
 
 struct BenchSolveOptions {
-  std::string puzzle, store, records, evaluation = "sequential";
+  std::string puzzle, robot, store, records, evaluation = "sequential";
   std::vector<std::string> problems{"change", "flip", "dhook", "change_obstacle"};
   std::vector<std::string> ms{"8", "all"};
   int runs = 5, threads = 1, max_paths = 8;
@@ -38,7 +38,7 @@ void benchSolve(const BenchSolveOptions& o) {
   params.runs = o.runs;
   params.validate();
 
-  const BenchStore bs = openBenchStore(o.puzzle, o.store, o.problems);
+  const BenchStore bs = openBenchStore(o.puzzle, o.robot, o.store, o.problems);
   std::ofstream rec;
   if (!o.records.empty()) {
     rec.open(o.records, std::ios::app);
@@ -100,6 +100,7 @@ void addSolveBenchCommands(CLI::App& bench) {
   auto* s = bench.add_subcommand(
       "solve", "the manipulation level as in paper Table I: runs per problem and m from zero learned costs");
   addPuzzleOption(*s, o.puzzle);
+  addRobotOption(*s, o.robot);
   s->add_option("--store", o.store, "roadmap store with zones (default: the one `regrip solve` uses, built once)");
   s->add_option("--problem", o.problems, "problem name(s); default: change flip dhook change_obstacle");
   s->add_option("--runs", o.runs, "runs per problem and m; run r uses seed r")->capture_default_str();
