@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "regrip/core/error.hpp"
 #include "regrip/core/hash.hpp"
@@ -95,6 +97,49 @@ GraspSet loadGraspSet(const std::filesystem::path& file) {
     set.grasps.push_back(std::move(g));
   }
   return set;
+}
+
+void writeGraspSet(const GraspSet& set, const std::filesystem::path& file, const std::string& comment) {
+  auto num = [](double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return std::string(buf);
+  };
+  auto vec = [&](const Eigen::Vector3d& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; };
+  auto translation = [&](const GripperTranslation& t) {
+    return "{direction: " + vec(t.direction) + ", desired_distance: " + num(t.desired_distance) +
+           ", min_distance: " + num(t.min_distance) + "}";
+  };
+  std::ostringstream out;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
+  out << "format: " << kGraspsFormat << "\nobject: " << set.object << "\ngrasps:\n";
+  for (const Grasp& g : set.grasps) {
+    const auto& X = g.grasp_pose;
+    out << "  - id: " << g.id << "\n";
+    if (!g.arms.empty()) {
+      out << "    arms: [";
+      for (std::size_t i = 0; i < g.arms.size(); ++i) out << (i ? ", " : "") << g.arms[i];
+      out << "]\n";
+    }
+    out << "    grasp_pose: {p: " << vec(X.p) << ", q: [" << num(X.q.w()) << ", " << num(X.q.x()) << ", "
+        << num(X.q.y()) << ", " << num(X.q.z()) << "]}\n"
+        << "    grasp_posture: {opening: " << num(g.opening) << "}\n"
+        << "    pre_grasp_posture: {opening: " << num(g.pre_grasp_opening) << "}\n"
+        << "    pre_grasp_approach: " << translation(g.pre_grasp_approach) << "\n"
+        << "    post_grasp_retreat: " << translation(g.post_grasp_retreat) << "\n"
+        << "    grasp_quality: " << num(g.quality) << "\n";
+  }
+  std::filesystem::path tmp = file;
+  tmp += ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << out.str();
+    if (!f.flush()) throw InputError(file.string(), "", "cannot write the grasp set");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) throw InputError(file.string(), "", "cannot write the grasp set: " + ec.message());
 }
 
 void validateGraspSet(const GraspSet& set, const robot::RobotModel& model) {

@@ -45,13 +45,17 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle) {
   if (pr.model->name() != name)
     top["robot"].fail("names robot '" + name + "' but " + urdf.string() + " is robot '" + pr.model->name() + "'");
   pr.X_WR = top["base_pose"].pose();
-  pr.grasps = loadGraspSet(puzzle.dir / "grasps.yaml");
-  if (pr.grasps.object != puzzle.scene.movable.name)
-    throw InputError(
-        pr.grasps.file.string(), "object",
-        "is '" + pr.grasps.object + "' but the scene's movable object is '" + puzzle.scene.movable.name + "'");
-  validateGraspSet(pr.grasps, *pr.model);
+  useGraspSet(pr, puzzle, puzzle.dir / "grasps.yaml");
   return pr;
+}
+
+void useGraspSet(PuzzleRobot& robot, const scene::Puzzle& puzzle, const std::filesystem::path& file) {
+  GraspSet set = loadGraspSet(file);
+  if (set.object != puzzle.scene.movable.name)
+    throw InputError(set.file.string(), "object",
+                     "is '" + set.object + "' but the scene's movable object is '" + puzzle.scene.movable.name + "'");
+  validateGraspSet(set, *robot.model);
+  robot.grasps = std::move(set);
 }
 
 }  // namespace regrip::grasps

@@ -49,6 +49,12 @@ struct GraspSet {
 /// @throws InputError naming the file and the field on malformed input.
 GraspSet loadGraspSet(const std::filesystem::path& file);
 
+/// Writes `set` as regrip-grasps/1 (docs/robot.md), numbers with 17 significant
+/// digits so that loadGraspSet reads the same poses back; `comment` lines (without
+/// their "# ") head the file. Atomic: a temporary file next to it, then a rename.
+/// @throws InputError (file) when it cannot be written.
+void writeGraspSet(const GraspSet& set, const std::filesystem::path& file, const std::string& comment = "");
+
 /// Checks the set against a robot: arm names exist, openings fit the grippers.
 /// @throws InputError naming the grasp file and the field.
 void validateGraspSet(const GraspSet& set, const robot::RobotModel& model);

@@ -23,6 +23,11 @@ struct PuzzleRobot {
 /// @throws InputError naming the file and the field.
 PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle);
 
+/// Gives `robot` the grasp set in `file` instead of its own (`--grasps FILE`),
+/// checked as loadPuzzleRobot checks <puzzle dir>/grasps.yaml.
+/// @throws InputError naming the file and the field.
+void useGraspSet(PuzzleRobot& robot, const scene::Puzzle& puzzle, const std::filesystem::path& file);
+
 /// The bundled robots' directory (data/robots).
 std::filesystem::path bundledRobotsDir();
 
