@@ -1,4 +1,5 @@
-// regrip grasps check | zones build | zones info | bench ik (paper section III-B).
+// regrip grasps check | zones build | zones info | bench ik (paper section III-B); the
+// --grasps option shared by the commands that use the puzzle's robot.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -37,14 +38,14 @@ double quantile(std::vector<double> v, double q) {
 // ---- grasps check -------------------------------------------------------------------
 
 struct GraspsCheckOptions {
-  std::string puzzle;
+  std::string puzzle, grasps;
   bool json = false;
   std::uint64_t seed = 1;
 };
 
 int graspsCheck(const GraspsCheckOptions& o) {
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
-  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+  const grasps::PuzzleRobot pr = loadRobotOption(pz, o.grasps);
   const auto& model = *pr.model;
   {
     // The robot at home must be clear of the scene, or nothing else means anything.
@@ -109,7 +110,7 @@ int graspsCheck(const GraspsCheckOptions& o) {
 // ---- zones build | info ---------------------------------------------------------------
 
 struct ZonesBuildOptions {
-  std::string puzzle, store;
+  std::string puzzle, store, grasps;
   int threads = 0;
   bool all = false;
   std::uint64_t seed = 1;
@@ -126,7 +127,7 @@ void progressBar(std::size_t done, std::size_t total, double seconds) {
 int zonesBuild(const ZonesBuildOptions& o) {
   if (o.threads < 0) throw InputError("", "--threads", "must be >= 0");
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
-  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz);
+  const grasps::PuzzleRobot pr = loadRobotOption(pz, o.grasps);
   auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
   const roadmap::Graph graph = store.loadGraph(Metric(pz.scene.metric_length));
   // Zones are computed in the scene alone (paper III-B: offline, after roadmap
@@ -316,6 +317,17 @@ void benchIk(const BenchIkOptions& o) {
 
 }  // namespace
 
+void addGraspsOption(CLI::App& cmd, std::string& file) {
+  cmd.add_option("--grasps", file, "grasp set (regrip-grasps/1) instead of the puzzle's grasps.yaml")
+      ->check(CLI::ExistingFile);
+}
+
+grasps::PuzzleRobot loadRobotOption(const scene::Puzzle& puzzle, const std::string& grasps_file) {
+  grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(puzzle);
+  if (!grasps_file.empty()) grasps::useGraspSet(pr, puzzle, grasps_file);
+  return pr;
+}
+
 void addRobotCommands(CLI::App& app) {
   auto* gr = app.add_subcommand("grasps", "grasp sets (paper section III-B)");
   gr->require_subcommand(1);
@@ -323,12 +335,14 @@ void addRobotCommands(CLI::App& app) {
   auto* check =
       gr->add_subcommand("check", "per problem: which grasps are feasible for which arm at the start and at the goal");
   addPuzzleOption(*check, gc.puzzle);
+  addGraspsOption(*check, gc.grasps);
   check->add_flag("--json", gc.json, "print the report as JSON");
   check->add_option("--seed", gc.seed, "seed of the IK restarts")->capture_default_str();
   check->callback([] {
     const int rc = graspsCheck(gc);
     if (rc != 0) std::exit(rc);
   });
+  addGraspsGenerateCommand(*gr);
 
   auto* zn = app.add_subcommand("zones", "grasp zones z(x, g) on the roadmap (paper section III-B)");
   zn->require_subcommand(1);
@@ -337,6 +351,7 @@ void addRobotCommands(CLI::App& app) {
       "build",
       "compute the zones of every roadmap vertex whose edges changed (all of them for a new grasp set or robot)");
   addPuzzleOption(*build, zb.puzzle);
+  addGraspsOption(*build, zb.grasps);
   build->add_option("--store", zb.store, "roadmap store (SQLite file, from `regrip roadmap build`)")->required();
   build->add_option("--threads", zb.threads, "worker threads (0: all cores)")->capture_default_str();
   build->add_flag("--all", zb.all, "recompute every vertex");
@@ -355,6 +370,7 @@ void addRobotCommands(CLI::App& app) {
 }
 
 void addRobotBenchCommands(CLI::App& bench) {
+  addGraspsBenchCommands(bench);
   static BenchIkOptions o;
   auto* ik =
       bench.add_subcommand("ik", "IK success rate and time per solve, cold and tracking, on random reachable poses");

@@ -18,7 +18,7 @@ namespace regrip::app {
 namespace {
 
 struct SolveOptions {
-  std::string puzzle, store, problem, m = "8", out, evaluation = "sequential";
+  std::string puzzle, store, problem, m = "8", out, evaluation = "sequential", grasps;
   bool learn = false, json = false;
   std::uint64_t seed = 1;
   double time_s = 120;
@@ -61,7 +61,7 @@ int solveCommand(const SolveOptions& o) {
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
   const scene::Problem& problem = pz.problems.get(o.problem);
   scene::validateProblem(pz, problem);
-  const grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz);
+  const grasps::PuzzleRobot robot = loadRobotOption(pz, o.grasps);
   const std::filesystem::path file = solveStoreOrDefault(o.store, pz, robot, o.seed);
   auto store = roadmap::RoadmapStore::open(file, pz.scene.geometryHash(), false);
   auto qs = manipulation::loadQueryStore(store, pz, robot);
@@ -121,7 +121,7 @@ manipulation::Evaluation parseEvaluationOption(const std::string& name) {
 std::filesystem::path solveStoreOrDefault(const std::string& store, const scene::Puzzle& puzzle,
                                           const grasps::PuzzleRobot& robot, std::uint64_t seed) {
   if (!store.empty()) return store;
-  const std::filesystem::path file = manipulation::defaultStorePath(puzzle);
+  const std::filesystem::path file = manipulation::defaultStorePath(puzzle, robot);
   InterruptGuard guard;
   const auto st = manipulation::prepareStore(
       puzzle, robot, file, seed, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); },
@@ -149,6 +149,7 @@ void addSolveCommands(CLI::App& app) {
   auto* s = app.add_subcommand("solve",
                                "plan the robot: object path, grasp sequence with hand-offs, arm motions (paper III-D)");
   addPuzzleOption(*s, o.puzzle);
+  addGraspsOption(*s, o.grasps);
   s->add_option("--problem", o.problem, "problem name")->required();
   s->add_option("--store", o.store,
                 "roadmap store with zones (default: one for the puzzle in the user cache, built once)");

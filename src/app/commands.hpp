@@ -27,6 +27,16 @@ void addViewCommands(CLI::App& app);          // cmd_view.cpp: view
 void addSolveCommands(CLI::App& app);         // cmd_solve.cpp: solve (paper III-D)
 void addSolveBenchCommands(CLI::App& bench);  // cmd_bench_solve.cpp: bench solve (paper Table I)
 
+/// cmd_grasps_generate.cpp: grasps generate-ring; cmd_bench_grasps.cpp: bench grasps.
+void addGraspsGenerateCommand(CLI::App& grasps);
+void addGraspsBenchCommands(CLI::App& bench);
+
+/// The --grasps option of the commands that use the puzzle's robot: a grasp set
+/// (regrip-grasps/1) instead of <puzzle>/grasps.yaml.
+void addGraspsOption(CLI::App& cmd, std::string& file);
+/// The puzzle's robot, with the grasp set of --grasps when `grasps_file` is not empty.
+grasps::PuzzleRobot loadRobotOption(const scene::Puzzle& puzzle, const std::string& grasps_file);
+
 /// The --m option of solve and bench solve: a positive number of grasps, or 'all' (0).
 /// @throws InputError for anything else.
 int parseMOption(const std::string& m);

@@ -21,6 +21,14 @@ std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle) {
   return cache / "regrip" / (puzzle.scene.name + "-" + puzzle.scene.geometryHash() + ".db");
 }
 
+std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle, const grasps::PuzzleRobot& robot) {
+  std::filesystem::path file = defaultStorePath(puzzle);
+  std::error_code ec;
+  if (std::filesystem::equivalent(robot.grasps.file, puzzle.dir / "grasps.yaml", ec)) return file;
+  file.replace_filename(file.stem().string() + "-zones-" + grasps::zoneInputsHash(robot) + ".db");
+  return file;
+}
+
 StoreSetupStatus prepareStore(const scene::Puzzle& puzzle, const grasps::PuzzleRobot& robot,
                               const std::filesystem::path& file, std::uint64_t seed, const SetupReport& report,
                               const std::atomic<bool>* cancel) {

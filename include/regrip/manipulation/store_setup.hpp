@@ -22,6 +22,11 @@ namespace regrip::manipulation {
 /// <cache>/regrip/<scene name>-<geometry hash>.db, <cache> = $XDG_CACHE_HOME, else
 /// $HOME/.cache, else ./.cache.
 std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle);
+/// The store for `robot`: defaultStorePath(puzzle) when it holds the puzzle's own
+/// grasp set (<puzzle dir>/grasps.yaml), else <scene name>-<geometry hash>-zones-
+/// <zone inputs hash>.db beside it, so that another grasp set (`--grasps`) gets
+/// zones of its own and leaves the puzzle's store as it is.
+std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle, const grasps::PuzzleRobot& robot);
 
 /// Progress lines for people (stderr in the CLI).
 using SetupReport = std::function<void(const std::string& line)>;
