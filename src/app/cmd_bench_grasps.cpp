@@ -37,7 +37,7 @@ struct BenchGraspsOptions {
   std::vector<int> threads{1};
   std::vector<std::string> problems{"change", "flip", "dhook"};
   std::vector<std::string> ms{"8", "all"};
-  int runs = 3;
+  int runs = 3, zone_threads = 0;
   double time_s = 120;
   bool json = false, reuse_zones = false;
 };
@@ -98,6 +98,7 @@ void benchGrasps(const BenchGraspsOptions& o) {
   if (o.sizes.empty()) throw InputError("", "--sizes", "at least one size is needed");
   for (int t : o.threads)
     if (t < 1) throw InputError("", "--threads", "thread counts must be at least 1");
+  if (o.zone_threads < 0) throw InputError("", "--zone-threads", "must be at least 1 (0: the first of --threads)");
   std::vector<int> ms;
   for (const auto& m : o.ms) ms.push_back(parseMOption(m));
   manipulation::SolveParams base;
@@ -141,7 +142,7 @@ void benchGrasps(const BenchGraspsOptions& o) {
     std::vector<roadmap::ZoneRecord> stored;
     for (std::size_t ti = 0; ti < o.threads.size(); ++ti) {
       grasps::ZoneParams zp;
-      zp.threads = o.threads[ti];
+      zp.threads = ti == 0 && o.zone_threads > 0 ? o.zone_threads : o.threads[ti];
       std::fprintf(stderr, "%d grasps per arm: zones on %d thread(s)...\n", per_arm, zp.threads);
       const auto t0 = Clock::now();
       if (ti == 0) {
@@ -290,6 +291,9 @@ void addGraspsBenchCommands(CLI::App& bench) {
                 "the one compared across sizes")
       ->delimiter(',')
       ->capture_default_str();
+  b->add_option("--zone-threads", o.zone_threads,
+                "threads of the stored zone build when not the first of --threads (the 384-grasp build takes "
+                "16x the 24-grasp one)");
   b->add_option("--problem", o.problems, "problem name(s); default: change flip dhook")->delimiter(',');
   b->add_option("--m", o.ms, "m value(s): numbers or 'all'; default: 8 all")->delimiter(',');
   b->add_option("--runs", o.runs, "runs per cell; run r uses seed r")->capture_default_str();

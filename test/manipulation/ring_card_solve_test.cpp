@@ -122,5 +122,32 @@ TEST_F(RingCardRobotSolve, MAllAndMEightBothSolveChange) {
   EXPECT_LE(b.grasps_tested, a.grasps_tested);
 }
 
+// Candidates evaluated on 2 threads (SearchParams::threads) give what 1 thread gives:
+// every model call answers from its own seed (grasp_layer_model.hpp), and the
+// search takes results in rank order, not in the order threads finish. dhook needs
+// the most hand-offs of the bundled problems, so most selection points.
+TEST_F(RingCardRobotSolve, TwoThreadsGiveTheSameHoldsAndPlanAsOne) {
+  std::vector<SolveResult> runs;
+  for (int threads : {1, 2}) {
+    SolveParams p;
+    p.loop.search.threads = threads;
+    ompl_support::seedOmpl(1);  // arm planning draws from OMPL's generator
+    runs.push_back(solveProblem("dhook", p));
+    ASSERT_TRUE(runs.back().solved()) << threads << " threads: " << runs.back().outcome.reason;
+  }
+  const auto& a = runs[0].outcome.holds;
+  const auto& b = runs[1].outcome.holds;
+  ASSERT_GE(a.size(), 2u);  // at least one hand-off
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].arm, b[i].arm) << i;
+    EXPECT_EQ(a[i].grasp, b[i].grasp) << i;
+    EXPECT_EQ(a[i].from, b[i].from) << i;
+    EXPECT_EQ(a[i].to, b[i].to) << i;
+  }
+  EXPECT_EQ(runs[0].grasps_tested, runs[1].grasps_tested);
+  EXPECT_TRUE(runs[0].plan.points == runs[1].plan.points);
+}
+
 }  // namespace
 }  // namespace regrip::manipulation
