@@ -100,8 +100,7 @@ struct HandoffPoint {
 struct Selection {
   double reach = 0;  ///< the holder's reach: a continuation must go beyond it
   std::vector<HandoffPoint> points;
-  int phase = 0;                ///< 0: the first m at each point, in order; 1: the rest at each
-  std::size_t cursor = 0;       ///< the next point to evaluate in this phase
+  std::size_t cursor = 0;       ///< the next point to evaluate in this round (a block of m at each point)
   std::vector<Option> options;  ///< continuing options, in the order they are taken
   std::size_t next = 0;         ///< options[0, next) have been taken
 };
@@ -200,13 +199,16 @@ class Search {
 
   /// The next option of `sel`, evaluating more candidates when those in hand are
   /// spent: the first m at each hand-off point in turn, then (only if those are
-  /// spent) the rest at each point in turn (paper III-D: "if they fail to continue
-  /// on the trajectory, we inspect other grasps").
+  /// spent) the next m in rank at each point in turn, and so on (paper III-D: "if
+  /// they fail to continue on the trajectory, we inspect other grasps"; Table I:
+  /// "only test more if these fail"). In blocks of m, not the whole rest at once:
+  /// with many grasps the first m are often near neighbours on the object that fail
+  /// together, and testing every other grasp then made m = 8 as slow as m = all
+  /// (docs/benchmarks.md, "Scaling with the number of grasps").
   const Option* nextOption(Selection& sel) {
     while (sel.next >= sel.options.size()) {
       if (sel.cursor >= sel.points.size()) {
-        if (sel.phase == 1 || params_.m == 0) return nullptr;
-        sel.phase = 1;
+        if (params_.m == 0 || !untestedLeft(sel)) return nullptr;
         sel.cursor = 0;
       }
       HandoffPoint& p = sel.points[sel.cursor];
@@ -214,9 +216,8 @@ class Search {
         p.ranked = rankAt(p);
         p.ranked_done = true;
       }
-      const std::size_t end = (sel.phase == 0 && params_.m > 0)
-                                  ? std::min<std::size_t>(p.ranked.size(), std::size_t(params_.m))
-                                  : p.ranked.size();
+      const std::size_t end =
+          params_.m > 0 ? std::min(p.ranked.size(), p.tested + std::size_t(params_.m)) : p.ranked.size();
       auto fresh = evaluate(sel, int(sel.cursor), p.tested, end);
       p.tested = end;
       ++sel.cursor;
@@ -227,6 +228,14 @@ class Search {
       sel.options.insert(sel.options.end(), fresh.begin(), fresh.end());
     }
     return &sel.options[sel.next++];
+  }
+
+  /// Whether some point of `sel` has grasps not yet evaluated (every point is ranked
+  /// by the end of the first round).
+  static bool untestedLeft(const Selection& sel) {
+    for (const HandoffPoint& p : sel.points)
+      if (!p.ranked_done || p.tested < p.ranked.size()) return true;
+    return false;
   }
 
   /// Runs f(i) for i in [0, n), on the arena when there is one; each i writes only its own slot.

@@ -81,6 +81,26 @@ TEST(GraspSequence, TestsTheRestOnlyWhenNoneOfTheFirstMContinues) {
   EXPECT_EQ(r.holds[1].grasp, 4);
 }
 
+TEST(GraspSequence, TestsTheRestInBlocksOfMAndStopsAtTheFirstBlockThatContinues) {
+  // m = 2; ten grasps of arm 1 at the hand-off (0.4), by rank 0..9: none of the
+  // first four is feasible there, the fifth (rank 4) and the last (rank 9) are.
+  // Blocks {0, 1}, {2, 3}, {4, 5}: the third continues, so ranks 6..9 are never
+  // tested (the whole rest at once would have tested all ten and taken rank 9,
+  // which reaches further).
+  ScriptedModel mdl;
+  mdl.grasps[{0, 0}] = {0, 0.4, 1.0};
+  for (int g = 0; g < 10; ++g) mdl.grasps[{1, g}] = {0.7, 1.0, 0.9 - 0.05 * g};
+  mdl.grasps[{1, 4}] = {0.3, 0.8, 0.7};
+  mdl.grasps[{1, 9}] = {0.3, 1.0, 0.45};
+  mdl.grasps[{0, 1}] = {0.7, 1.0, 0.1};  // takes over at 0.8
+  const auto r = searchGraspSequence(mdl, params(2));
+  ASSERT_TRUE(r.complete());
+  EXPECT_EQ(mdl.checksAt(0.4), 6);
+  ASSERT_GE(r.holds.size(), 2u);
+  EXPECT_EQ(r.holds[1].grasp, 4);
+  for (const auto& [a, g, s] : mdl.checks) EXPECT_FALSE(a == 1 && g >= 6 && std::abs(s - 0.4) < 1e-12) << g;
+}
+
 TEST(GraspSequence, MZeroTestsEveryGraspAtOnce) {
   ScriptedModel mdl;
   mdl.grasps[{0, 0}] = {0, 0.4, 1.0};

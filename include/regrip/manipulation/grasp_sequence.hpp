@@ -12,9 +12,10 @@
 //    continuation -- feasible at y while the holder still holds, then followed --
 //    and the longest continuation wins. When none of them continues there, the
 //    first m are tried at points a little before y along the holder's track
-//    (handoff_backoffs); only when none of those continues is the rest tested
-//    at each point ("if they fail to continue on the trajectory, we inspect
-//    other grasps"). A continuation must go beyond the holder's reach.
+//    (handoff_backoffs); only when none of those continues are more tested, the
+//    next m in rank at each point in turn, block after block, until one
+//    continues ("if they fail to continue on the trajectory, we inspect other
+//    grasps"). A continuation must go beyond the holder's reach.
 //  - A dead end (no grasp continues at y) backtracks to the previous selection
 //    point, which takes its next option in order of continuation; a selection
 //    point whose options are all spent is a dead end in turn. Every dead end is
