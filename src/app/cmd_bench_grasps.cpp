@@ -178,7 +178,7 @@ void benchGrasps(const BenchGraspsOptions& o) {
       const manipulation::SolveInputs in{pz, problem, robot, qs.graph, qs.zones};
       for (std::size_t mi = 0; mi < ms.size(); ++mi) {
         std::vector<std::vector<double>> selection(o.threads.size()), tested(o.threads.size()),
-            switches(o.threads.size());
+            switches(o.threads.size()), dead_ends(o.threads.size());
         std::vector<int> solved(o.threads.size(), 0), same(o.threads.size(), 0);
         for (int r = 1; r <= o.runs; ++r) {
           RunOutcome first;
@@ -204,6 +204,7 @@ void benchGrasps(const BenchGraspsOptions& o) {
             selection[ti].push_back(res.grasp_selection_s);
             tested[ti].push_back(res.grasps_tested);
             switches[ti].push_back(res.switches);
+            dead_ends[ti].push_back(res.dead_ends);
           }
         }
         for (std::size_t ti = 0; ti < o.threads.size(); ++ti)
@@ -215,6 +216,7 @@ void benchGrasps(const BenchGraspsOptions& o) {
                            {"grasp_selection_s", meanSd(selection[ti])},
                            {"grasps_tested", meanSd(tested[ti])},
                            {"grasp_switches", meanSd(switches[ti])},
+                           {"dead_ends", meanSd(dead_ends[ti])},
                            {"same_as_first_threads", same[ti]}});
       }
     }
@@ -233,15 +235,15 @@ void benchGrasps(const BenchGraspsOptions& o) {
                     z["seconds"].get<double>(), z["records"].get<std::size_t>(),
                     z["identical"].get<bool>() ? ", identical to the stored ones" : ", DIFFERENT from the stored ones");
     }
-    std::printf("  %-8s %4s %7s %6s | %-17s %-13s %-9s %s\n", "problem", "m", "threads", "solved", "grasp select s",
-                "tested", "switches", "same result as first thread count");
+    std::printf("  %-8s %4s %7s %6s | %-17s %-13s %-9s %-5s %s\n", "problem", "m", "threads", "solved",
+                "grasp select s", "tested", "switches", "dead", "same result as first thread count");
     for (const auto& c : cells)
-      std::printf("  %-8s %4s %7d %3d/%-2d | %7.3f ± %-7.3f %5.0f ± %-5.0f %4.1f      %d/%d\n",
+      std::printf("  %-8s %4s %7d %3d/%-2d | %7.3f ± %-7.3f %5.0f ± %-5.0f %4.1f      %4.1f  %d/%d\n",
                   c["problem"].get<std::string>().c_str(), c["m"].get<std::string>().c_str(), c["threads"].get<int>(),
                   c["solved"].get<int>(), o.runs, c["grasp_selection_s"]["mean"].get<double>(),
                   c["grasp_selection_s"]["sd"].get<double>(), c["grasps_tested"]["mean"].get<double>(),
                   c["grasps_tested"]["sd"].get<double>(), c["grasp_switches"]["mean"].get<double>(),
-                  c["same_as_first_threads"].get<int>(), o.runs);
+                  c["dead_ends"]["mean"].get<double>(), c["same_as_first_threads"].get<int>(), o.runs);
     std::fflush(stdout);
   }
 
