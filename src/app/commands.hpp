@@ -17,8 +17,8 @@ void addPuzzleOption(CLI::App& cmd, std::string& dir);
 std::filesystem::path puzzleDirOrDefault(const std::string& dir);
 /// The --robot FILE option of every command that loads the robot: a robot file
 /// (docs/robot.md) instead of <puzzle>/robot.yaml, e.g. the puzzle's second
-/// placement robot_side.yaml. Pass the string to grasps::loadPuzzleRobot (empty:
-/// the puzzle's own); solveStoreOrDefault names the default store after it.
+/// placement robot_far.yaml. Pass the string to loadRobotOption (empty: the
+/// puzzle's own); solveStoreOrDefault names the default store after it.
 CLI::Option* addRobotOption(CLI::App& cmd, std::string& file);
 
 void addSceneCommands(CLI::App& app);         // cmd_scene.cpp: scene check | export
@@ -32,6 +32,18 @@ void addViewCommands(CLI::App& app);          // cmd_view.cpp: view
 void addSolveCommands(CLI::App& app);         // cmd_solve.cpp: solve (paper III-D)
 void addSolveBenchCommands(CLI::App& bench);  // cmd_bench_solve.cpp: bench solve (paper Table I)
 void addTableBenchCommands(CLI::App& bench);  // cmd_bench_tables.cpp: bench table1 | table2 (paper Tables I, II)
+
+/// cmd_grasps_generate.cpp: grasps generate-ring; cmd_bench_grasps.cpp: bench grasps.
+void addGraspsGenerateCommand(CLI::App& grasps);
+void addGraspsBenchCommands(CLI::App& bench);
+
+/// The --grasps option of the commands that use the puzzle's robot: a grasp set
+/// (regrip-grasps/1) instead of <puzzle>/grasps.yaml.
+void addGraspsOption(CLI::App& cmd, std::string& file);
+/// The robot of --robot (empty: the puzzle's robot.yaml), with the grasp set of
+/// --grasps when `grasps_file` is not empty.
+grasps::PuzzleRobot loadRobotOption(const scene::Puzzle& puzzle, const std::string& robot_file,
+                                    const std::string& grasps_file = {});
 
 /// The --m option of solve and bench solve: a positive number of grasps, or 'all' (0).
 /// @throws InputError for anything else.

@@ -22,13 +22,18 @@ struct PuzzleRobot {
 /// placement), the robot it names and <puzzle dir>/grasps.yaml, and checks them
 /// against each other and against the scene (robot name, object). Paths in the
 /// robot file are relative to its own directory. Another robot file places the
-/// same or another robot elsewhere (data/puzzles/ring_card/robot_side.yaml;
+/// same or another robot elsewhere (data/puzzles/ring_card/robot_far.yaml;
 /// docs/robot.md, "Placements").
 /// @throws InputError naming the file and the field (a missing file too).
 PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
 
 /// The robot file loadPuzzleRobot reads: `robot_file`, or <puzzle dir>/robot.yaml when empty.
 std::filesystem::path puzzleRobotFile(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
+
+/// Gives `robot` the grasp set in `file` instead of its own (`--grasps FILE`),
+/// checked as loadPuzzleRobot checks <puzzle dir>/grasps.yaml.
+/// @throws InputError naming the file and the field.
+void useGraspSet(PuzzleRobot& robot, const scene::Puzzle& puzzle, const std::filesystem::path& file);
 
 /// The bundled robots' directory (data/robots).
 std::filesystem::path bundledRobotsDir();

@@ -27,6 +27,11 @@ namespace regrip::manipulation {
 /// (their inputs hash includes the robot file; docs/solve.md, "Stores").
 /// <cache> = $XDG_CACHE_HOME, else $HOME/.cache, else ./.cache.
 std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
+/// The store for `robot`: defaultStorePath(puzzle, robot.file) when it holds the
+/// puzzle's own grasp set (<puzzle dir>/grasps.yaml), else that name with
+/// -zones-<zone inputs hash> added, so that another grasp set (`--grasps`) gets
+/// zones of its own and leaves the puzzle's store as it is.
+std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle, const grasps::PuzzleRobot& robot);
 
 /// Progress lines for people (stderr in the CLI).
 using SetupReport = std::function<void(const std::string& line)>;
