@@ -157,6 +157,8 @@ void Table2Params::validate() const {
   if (obstacle_first < 1 || obstacle_last < obstacle_first)
     throw InputError("", "obstacle runs", "need 1 <= first <= last");
   if (seed == 0) throw InputError("", "--seed", "must be positive (OMPL ignores seed 0)");
+  if (!(much_faster_fraction > 0 && much_faster_fraction <= 1))
+    throw InputError("", "much_faster_fraction", "must be in (0, 1]");
 }
 
 Table2Scenes table2Scenes(const scene::ProblemSet& problems, const Table2Params& params) {
@@ -299,8 +301,9 @@ std::vector<Claim> table2Claims(const std::vector<Table2Run>& runs, const Table2
   // The later runs with the obstacle are faster than the first.
   {
     Claim c{"faster_4_6",
-            "each later run with the obstacle takes less time than the first one, puzzle plan + grasp "
-            "selection + plan extraction (paper, runs 4-6: \"they are much faster\")",
+            "each later run with the obstacle takes at most " + fmt("%.0f", 100 * params.much_faster_fraction) +
+                " % of the first one's time, puzzle plan + grasp selection + plan extraction (paper, runs 4-6: \"they "
+                "are much faster\")",
             ClaimStatus::kUndecided, ""};
     if (solvedAt(first) && last > first) {
       const double t0 = stages(at(first)->result);
@@ -308,7 +311,7 @@ std::vector<Claim> table2Claims(const std::vector<Table2Run>& runs, const Table2
       c.detail = fmt("run %.0f: %.3f s", first, t0);
       eachRun(c, first + 1, last, [&](const BenchRun& b, std::string& d) {
         d = fmt("%.3f s", stages(b));
-        return stages(b) < t0 ? ClaimStatus::kHolds : ClaimStatus::kFails;
+        return stages(b) <= params.much_faster_fraction * t0 ? ClaimStatus::kHolds : ClaimStatus::kFails;
       });
     } else {
       c.detail = "run " + std::to_string(first) + " not solved, or no later run with the obstacle";

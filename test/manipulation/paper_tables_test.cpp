@@ -168,6 +168,13 @@ TEST(Table2Claims, EachObservationFailsWhenItsRunsDoNotShowIt) {
   runs[4].result.plan_extraction_s = 9.0;  // run 5: 2 + 9 = 11 s against run 3's 10 s
   EXPECT_EQ(statusOf(table2Claims(runs, {}), "faster_4_6"), ClaimStatus::kFails);
 
+  // "Much faster" is at most 80 % of run 3's 10 s: 8.5 s is faster, not much faster.
+  runs = paperPattern();
+  runs[4].result.plan_extraction_s = 6.5;  // run 5: 2 + 6.5 = 8.5 s
+  EXPECT_EQ(statusOf(table2Claims(runs, {}), "faster_4_6"), ClaimStatus::kFails);
+  runs[4].result.plan_extraction_s = 5.5;  // run 5: 2 + 5.5 = 7.5 s
+  EXPECT_EQ(statusOf(table2Claims(runs, {}), "faster_4_6"), ClaimStatus::kHolds);
+
   runs = paperPattern();
   runs[7].result = solvedRun(1, 1.0);  // run 8 back on run 1's path
   EXPECT_EQ(statusOf(table2Claims(runs, {}), "keeps_path_7_9"), ClaimStatus::kFails);

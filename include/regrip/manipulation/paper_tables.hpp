@@ -126,6 +126,11 @@ struct Table2Params {
   int runs = 9;
   int obstacle_first = 3, obstacle_last = 6;  ///< runs with the obstacle (paper IV-B)
   std::uint64_t seed = 1;                     ///< every run's seed: runs differ only by costs and scene
+  /// "Much faster" (runs 4-6 against run 3) means at most this fraction of run 3's
+  /// time: a margin well above the spread of runs doing the same work (a few per
+  /// cent, benchmarks.md §7), so noise never counts as learning. The paper's runs
+  /// 4-6 took 0.19-0.20 of run 3's.
+  double much_faster_fraction = 0.8;
   bool verify = true;
   /// Whether run `run` (1-based) has the obstacle.
   bool hasObstacle(int run) const { return run >= obstacle_first && run <= obstacle_last; }
