@@ -24,6 +24,7 @@
 #include "regrip/geometry/shapes.hpp"
 #include "regrip/io/yaml_reader.hpp"
 #include "regrip/robot/collision.hpp"
+#include "regrip/robot/ros_packages.hpp"
 #include "regrip/robot/workspace.hpp"
 
 namespace regrip::robot {
@@ -219,16 +220,26 @@ class ModelBuilder {
       if (slash == std::string::npos) fail(field, "malformed package URI '" + uri + "'");
       const std::string pkg = rest.substr(0, slash);
       const fs::path rel = rest.substr(slash + 1);
-      for (const auto& dir : options_.package_path) {
-        if (fs::exists(dir / pkg / rel)) return dir / pkg / rel;
-        if (dir.filename() == pkg && fs::exists(dir / rel)) return dir / rel;
+      // The robot file's package_path first, then the environment (ros_packages.hpp),
+      // then the URDF's own ancestors (a URDF inside its package needs no path).
+      std::vector<fs::path> roots = options_.package_path;
+      if (options_.use_environment) {
+        const auto env = packagePathFromEnvironment();
+        roots.insert(roots.end(), env.begin(), env.end());
+      }
+      if (const auto dir = findPackage(pkg, roots)) {
+        if (fs::exists(*dir / rel)) return *dir / rel;
+        fail(field, "cannot resolve '" + uri + "': package '" + pkg + "' is " + dir->string() + ", which has no " +
+                        rel.string());
       }
       for (fs::path d = fs::absolute(urdf_dir); !d.empty() && d != d.root_path(); d = d.parent_path())
-        if (d.filename() == pkg && fs::exists(d / rel)) return d / rel;
+        if (isPackage(d, pkg) && fs::exists(d / rel)) return d / rel;
       std::string searched;
-      for (const auto& dir : options_.package_path) searched += (searched.empty() ? "" : ", ") + dir.string();
-      fail(field, "cannot resolve '" + uri + "': package '" + pkg + "' not found in the package path [" + searched +
-                      "] nor among the URDF's ancestor directories");
+      for (const auto& dir : roots) searched += (searched.empty() ? "" : ", ") + dir.string();
+      fail(field, "cannot resolve '" + uri + "': package '" + pkg +
+                      "' (by package.xml <name> or folder name) not found in [" + searched +
+                      "] (the robot file's package_path, ROS_PACKAGE_PATH, AMENT_PREFIX_PATH/share) nor among the "
+                      "URDF's ancestor directories");
     }
     if (uri.rfind(file_prefix, 0) == 0) return fs::path(uri.substr(file_prefix.size()));
     if (uri.find("://") != std::string::npos) fail(field, "unsupported URI scheme in '" + uri + "'");

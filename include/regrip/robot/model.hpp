@@ -88,10 +88,13 @@ struct AllowedCollision {
 };
 
 struct LoadOptions {
-  /// Directories that hold ROS packages (as ROS_PACKAGE_PATH): package://pkg/f is
-  /// looked up as <dir>/pkg/f, or <dir>/f when <dir> itself is named pkg. An
-  /// ancestor directory of the URDF named pkg is tried last.
+  /// Directories that hold ROS packages, searched before the environment's:
+  /// package://pkg/f is <package pkg>/f, the package found by its package.xml
+  /// <name> or its folder's name anywhere below a directory (robot/ros_packages.hpp).
+  /// An ancestor directory of the URDF that is package pkg is tried last.
   std::vector<std::filesystem::path> package_path;
+  /// Also search ROS_PACKAGE_PATH and AMENT_PREFIX_PATH/share (after package_path).
+  bool use_environment = true;
   /// Random configurations sampled to find always-colliding link pairs.
   int acl_samples = 200;
   std::uint64_t acl_seed = 1;
