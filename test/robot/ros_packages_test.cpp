@@ -66,7 +66,7 @@ TEST(RosPackages, AUrdfOutsideItsPackageLoadsThroughRosPackagePath) {
     const auto m = RobotModel::load(tetraUrdf());
     const Link& base = m->links()[m->linkIndex("base")];
     ASSERT_EQ(base.collision.size(), 1u);
-    EXPECT_EQ(base.collision[0].mesh->triangleCount(), 4u);  // the tetrahedron: 4 faces
+    EXPECT_EQ(base.collision[0].mesh->triangleCount(), 4u);               // the tetrahedron: 4 faces
     EXPECT_NEAR(base.collision[0].mesh->bounds().second.x(), 0.1, 1e-6);  // STL stores floats
   }
   {
