@@ -240,6 +240,22 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0 : s / double(v.size());
 }
 
+/// What both kinds of `bench object` start from: the planner names checked, the
+/// puzzle, OMPL seeded, the roadmap (--store, or grown from queries.yaml, timed).
+struct BenchObjectSetup {
+  scene::Puzzle puzzle;
+  BenchRoadmap roadmap;
+};
+
+BenchObjectSetup setUpBenchObject(const BenchObjectOptions& o) {
+  checkPlannerNames(o.planners);
+  const auto dir = puzzleDirOrDefault(o.puzzle);
+  scene::Puzzle pz = scene::loadPuzzle(dir);
+  roadmap::seedOmpl(o.seed);
+  BenchRoadmap rm = benchRoadmap(pz, dir, o.store);
+  return {std::move(pz), std::move(rm)};
+}
+
 /// `bench object --perturb N`: per problem, N (start, goal) pairs perturbed within
 /// their cages, our lazy query on each (fresh costs) and every OMPL planner once
 /// per pair (the first --ompl-pairs), all within the same wall-time budget.
@@ -248,11 +264,9 @@ void benchPerturbed(const BenchObjectOptions& o) {
   if (!(o.ompl_time_s > 0)) throw InputError("", "--ompl-time", "must be positive");
   if (o.ompl_pairs < -1) throw InputError("", "--ompl-pairs", "must not be negative");
   validatePerturbation(o.perturbation);
-  checkPlannerNames(o.planners);
-  const auto dir = puzzleDirOrDefault(o.puzzle);
-  const scene::Puzzle pz = scene::loadPuzzle(dir);
-  roadmap::seedOmpl(o.seed);
-  const BenchRoadmap rm = benchRoadmap(pz, dir, o.store);
+  const BenchObjectSetup setup = setUpBenchObject(o);
+  const scene::Puzzle& pz = setup.puzzle;
+  const BenchRoadmap& rm = setup.roadmap;
   const roadmap::Graph& graph = rm.graph;
   std::ofstream rec = openRecords(o.records);
   const scene::PerturbParams& pp = o.perturbation;
@@ -400,11 +414,9 @@ void benchObject(const BenchObjectOptions& o) {
   if (!o.records.empty()) throw InputError("", "--records", "only with --perturb");
   if (o.runs < 1) throw InputError("", "--runs", "must be at least 1");
   if (o.ompl_runs < 0) throw InputError("", "--ompl-runs", "must be >= 0");
-  checkPlannerNames(o.planners);
-  const auto dir = puzzleDirOrDefault(o.puzzle);
-  const scene::Puzzle pz = scene::loadPuzzle(dir);
-  roadmap::seedOmpl(o.seed);
-  const BenchRoadmap rm = benchRoadmap(pz, dir, o.store);
+  const BenchObjectSetup setup = setUpBenchObject(o);
+  const scene::Puzzle& pz = setup.puzzle;
+  const BenchRoadmap& rm = setup.roadmap;
   const roadmap::Graph& graph = rm.graph;
   nlohmann::json rows = nlohmann::json::array();
   if (!o.json)

@@ -12,18 +12,6 @@ namespace regrip::app {
 
 namespace {
 
-const char* roleName(scene::Role r) {
-  switch (r) {
-    case scene::Role::kFixed:
-      return "fixed";
-    case scene::Role::kObstacle:
-      return "obstacle";
-    case scene::Role::kMovable:
-      return "movable";
-  }
-  return "?";
-}
-
 int sceneCheck(const std::filesystem::path& dir) {
   const scene::Puzzle pz = scene::loadPuzzle(dir);
   const auto& s = pz.scene;
@@ -35,7 +23,7 @@ int sceneCheck(const std::filesystem::path& dir) {
       s.workspace_max.x(), s.workspace_max.y(), s.workspace_max.z());
   std::printf("objects:\n");
   auto row = [](const scene::SceneObject& o) {
-    std::printf("  %-10s %-9s %-17s %6zu triangles%s\n", o.name.c_str(), roleName(o.role), o.shape_type.c_str(),
+    std::printf("  %-10s %-9s %-17s %6zu triangles%s\n", o.name.c_str(), scene::toString(o.role), o.shape_type.c_str(),
                 o.shape.mesh->triangleCount(), o.shape.mesh->isWatertight() ? "" : "  (not watertight)");
   };
   for (const auto& o : s.fixed) row(o);

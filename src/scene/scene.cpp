@@ -10,6 +10,18 @@
 
 namespace regrip::scene {
 
+const char* toString(Role r) {
+  switch (r) {
+    case Role::kFixed:
+      return "fixed";
+    case Role::kObstacle:
+      return "obstacle";
+    case Role::kMovable:
+      return "movable";
+  }
+  return "?";
+}
+
 namespace {
 
 using io::Reader;

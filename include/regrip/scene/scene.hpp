@@ -15,6 +15,8 @@
 namespace regrip::scene {
 
 enum class Role { kFixed, kObstacle, kMovable };
+/// "fixed", "obstacle", "movable" (the scene file's words, docs/formats.md).
+const char* toString(Role r);
 
 struct SceneObject {
   std::string name;

@@ -52,18 +52,6 @@ json meshJson(const geometry::Mesh& mesh) {
   return {{"vertices", v}, {"triangles", t}};
 }
 
-const char* roleName(scene::Role r) {
-  switch (r) {
-    case scene::Role::kFixed:
-      return "fixed";
-    case scene::Role::kObstacle:
-      return "obstacle";
-    case scene::Role::kMovable:
-      return "movable";
-  }
-  return "fixed";
-}
-
 /// Meshes are shared by id: the movable object's one mesh serves the ghosts and
 /// the animated object.
 class MeshTable {
@@ -85,7 +73,7 @@ class MeshTable {
 
 json objectJson(const scene::SceneObject& o, scene::Role role, MeshTable& meshes) {
   return {{"name", o.name},
-          {"role", roleName(role)},
+          {"role", scene::toString(role)},
           {"shape_type", o.shape_type},
           {"mesh", meshes.add(o.name, o.shape.mesh)},
           {"pose", poseJson(o.pose)}};
