@@ -29,7 +29,7 @@ BenchStore openBenchStore(const std::string& puzzle_dir, const std::string& robo
                           const std::vector<std::string>& problems) {
   scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(puzzle_dir));
   for (const auto& name : problems) scene::validateProblem(pz, pz.problems.get(name));  // bad input first
-  grasps::PuzzleRobot robot = grasps::loadPuzzleRobot(pz, robot_file);
+  grasps::PuzzleRobot robot = loadRobotOption(pz, robot_file);
   std::filesystem::path file = solveStoreOrDefault(store, pz, robot, 1);
   const auto rs = roadmap::RoadmapStore::open(file, pz.scene.geometryHash(), false);
   manipulation::QueryStore qs = manipulation::loadQueryStore(rs, pz, robot);

@@ -26,7 +26,7 @@ int planValidate(const PlanValidateOptions& o) {
   plan::ValidationReport r;
   try {  // a plan that does not fit the puzzle is bad input: name the plan file
     plan::checkPuzzle(pl, puzzle);
-    const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz, o.robot);
+    const grasps::PuzzleRobot pr = loadRobotOption(pz, o.robot);
     const scene::Problem& problem = pz.problems.get(pl.problem);
     const collision::CollisionWorld world = pz.worldFor(problem);
     plan::ValidationInputs in{pr.model, pr.X_WR, &world, problem.start, problem.goal, {}, puzzle, problem.name};

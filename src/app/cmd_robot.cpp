@@ -319,7 +319,21 @@ void benchIk(const BenchIkOptions& o) {
 
 }  // namespace
 
+namespace {
+// --package-path of whichever command runs (one per process): every command that
+// loads the robot takes it beside --robot, and loadRobotOption reads it.
+std::vector<std::string> g_package_path;
+}  // namespace
+
+void addPackagePathOption(CLI::App& cmd) {
+  cmd.add_option("--package-path", g_package_path,
+                 "directory holding ROS packages for package:// URIs, searched before the robot file's package_path, "
+                 "ROS_PACKAGE_PATH and AMENT_PREFIX_PATH (repeatable; docs/robot.md)")
+      ->check(CLI::ExistingDirectory);
+}
+
 CLI::Option* addRobotOption(CLI::App& cmd, std::string& file) {
+  addPackagePathOption(cmd);
   return cmd.add_option("--robot", file,
                         "robot file (docs/robot.md): which robot and where it stands; default: the puzzle's robot.yaml "
                         "(the bundled puzzle also has robot_far.yaml, docs/solve.md)");
@@ -332,7 +346,8 @@ void addGraspsOption(CLI::App& cmd, std::string& file) {
 
 grasps::PuzzleRobot loadRobotOption(const scene::Puzzle& puzzle, const std::string& robot_file,
                                     const std::string& grasps_file) {
-  grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(puzzle, robot_file);
+  const std::vector<std::filesystem::path> package_path(g_package_path.begin(), g_package_path.end());
+  grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(puzzle, robot_file, package_path);
   if (!grasps_file.empty()) grasps::useGraspSet(pr, puzzle, grasps_file);
   return pr;
 }

@@ -76,7 +76,7 @@ void view(const ViewOptions& o) {
   const bool has_robot = !o.robot_file.empty() || std::filesystem::exists(robot_file);
   if (o.robot && !has_robot) throw InputError(robot_file.string(), "", "--robot: the puzzle has no robot.yaml");
   if (has_robot) {
-    in.robot = grasps::loadPuzzleRobot(in.puzzle, o.robot_file);
+    in.robot = loadRobotOption(in.puzzle, o.robot_file);
     in.show_robot = !o.no_robot;
   }
   if (!o.joints.empty() && in.plan)
@@ -132,6 +132,7 @@ void addViewCommands(CLI::App& app) {
                         "the robot of that robot file (docs/robot.md) instead of the puzzle's robot.yaml")
               ->expected(0, 1);
   v->add_flag("--no-robot", o.no_robot, "leave the robot out");
+  addPackagePathOption(*v);
   v->add_option("--joints", o.joints,
                 "robot joints: ARM=q1,...,q7 (an arm's chain, base to tip) or JOINT=value (a URDF joint); "
                 "repeatable; default: every arm at its home (groups.yaml)");

@@ -19,7 +19,11 @@ std::filesystem::path puzzleDirOrDefault(const std::string& dir);
 /// (docs/robot.md) instead of <puzzle>/robot.yaml, e.g. the puzzle's second
 /// placement robot_far.yaml. Pass the string to loadRobotOption (empty: the
 /// puzzle's own); solveStoreOrDefault names the default store after it.
+/// It adds --package-path too (addPackagePathOption).
 CLI::Option* addRobotOption(CLI::App& cmd, std::string& file);
+/// --package-path DIR (repeatable): ROS package roots for package:// URIs, searched
+/// first (docs/robot.md, "URDF support"); loadRobotOption passes them on.
+void addPackagePathOption(CLI::App& cmd);
 
 void addSceneCommands(CLI::App& app);         // cmd_scene.cpp: scene check | export
 void addBenchCommands(CLI::App& app);         // cmd_bench.cpp: bench ompl | object (+ addRobotBenchCommands)
@@ -40,7 +44,8 @@ void addGraspsBenchCommands(CLI::App& bench);
 /// The --grasps option of the commands that use the puzzle's robot: a grasp set
 /// (regrip-grasps/1) instead of <puzzle>/grasps.yaml.
 void addGraspsOption(CLI::App& cmd, std::string& file);
-/// The robot of --robot (empty: the puzzle's robot.yaml), with the grasp set of
+/// The robot of --robot (empty: the puzzle's robot.yaml) with the --package-path
+/// roots, with the grasp set of
 /// --grasps when `grasps_file` is not empty.
 grasps::PuzzleRobot loadRobotOption(const scene::Puzzle& puzzle, const std::string& robot_file,
                                     const std::string& grasps_file = {});

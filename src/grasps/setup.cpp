@@ -23,7 +23,8 @@ fs::path puzzleRobotFile(const scene::Puzzle& puzzle, const fs::path& robot_file
   return robot_file.empty() ? puzzle.dir / "robot.yaml" : robot_file;
 }
 
-PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_file) {
+PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_file,
+                            const std::vector<fs::path>& package_path) {
   PuzzleRobot pr;
   pr.file = puzzleRobotFile(puzzle, robot_file);
   const Reader top = Reader::loadFile(pr.file.string());
@@ -42,6 +43,7 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_f
   const fs::path urdf = top.has("urdf") ? dir / top["urdf"].string() : bundledRobotsDir() / name / (name + ".urdf");
   const fs::path groups = top.has("groups") ? dir / top["groups"].string() : bundledRobotsDir() / name / "groups.yaml";
   robot::LoadOptions opts;
+  opts.package_path = package_path;  // the command line's first, then the file's
   if (top.has("package_path")) {
     const Reader pp = top["package_path"];
     for (std::size_t i = 0; i < pp.size(); ++i) opts.package_path.push_back(dir / pp[i].string());

@@ -4,6 +4,7 @@
 // the grasp set of the movable object (formats in docs/robot.md).
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "regrip/grasps/grasp_set.hpp"
 #include "regrip/robot/model.hpp"
@@ -24,8 +25,12 @@ struct PuzzleRobot {
 /// robot file are relative to its own directory. Another robot file places the
 /// same or another robot elsewhere (data/puzzles/ring_card/robot_far.yaml;
 /// docs/robot.md, "Placements").
+/// `package_path`: directories holding ROS packages (`--package-path`), searched
+/// before the robot file's own `package_path` and the environment's
+/// (robot::LoadOptions::package_path; docs/robot.md, "URDF support").
 /// @throws InputError naming the file and the field (a missing file too).
-PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
+PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {},
+                            const std::vector<std::filesystem::path>& package_path = {});
 
 /// The robot file loadPuzzleRobot reads: `robot_file`, or <puzzle dir>/robot.yaml when empty.
 std::filesystem::path puzzleRobotFile(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});

@@ -1,0 +1,70 @@
+// The robot file's package roots (docs/robot.md, "URDF support"): a URDF whose
+// mesh is named package://PKG/... loads only when PKG is on a search root, and the
+// roots given to loadPuzzleRobot (the CLI's --package-path) are searched.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "fixture.hpp"
+#include "regrip/core/error.hpp"
+
+namespace regrip::grasps {
+namespace {
+
+namespace fs = std::filesystem;
+using test::repoData;
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A copy of the bundled robot whose base box is the tetrahedron of the test
+/// package tetra_description (test/data/robot/ros_ws/src/tetra_folder: the folder's
+/// name is not the package's), with a robot file placing it as robot.yaml does.
+class PackageRobotFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("regrip_package_robot_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    const fs::path robots = repoData() / "robots" / "pr2_arms";
+    std::string urdf = readText(robots / "pr2_arms.urdf");
+    const std::regex base_box(R"(<box size="0.668 0.668 0.26"/>)");
+    ASSERT_TRUE(std::regex_search(urdf, base_box));
+    urdf = std::regex_replace(urdf, base_box, R"(<mesh filename="package://tetra_description/meshes/tetra.stl"/>)",
+                              std::regex_constants::format_first_only);
+    std::ofstream(dir_ / "pr2_arms.urdf") << urdf;
+    std::ofstream(dir_ / "robot.yaml") << "format: regrip-robot/1\nrobot: pr2_arms\nurdf: pr2_arms.urdf\n"
+                                       << "groups: " << (robots / "groups.yaml").string() << "\n"
+                                       << "base_pose: {p: [0.0, 0.55, -0.69], rpy: [0.0, 0.0, -1.5707963267948966]}\n";
+    // The environment must not find the package for us.
+    ::unsetenv("ROS_PACKAGE_PATH");
+    ::unsetenv("AMENT_PREFIX_PATH");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(PackageRobotFile, LoadsOnlyWithTheWorkspaceOnTheGivenPackagePath) {
+  const scene::Puzzle puzzle = scene::loadPuzzle(repoData() / "puzzles" / "ring_card");
+  try {
+    (void)loadPuzzleRobot(puzzle, dir_ / "robot.yaml");
+    ADD_FAILURE() << "loaded without a root holding tetra_description";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tetra_description"), std::string::npos) << e.what();
+  }
+  const fs::path workspace = fs::path(REGRIP_TEST_DATA) / "robot" / "ros_ws";
+  const PuzzleRobot pr = loadPuzzleRobot(puzzle, dir_ / "robot.yaml", {workspace});
+  const robot::Link& base = pr.model->links()[pr.model->linkIndex("base_link")];
+  ASSERT_EQ(base.collision.size(), 1u);
+  ASSERT_TRUE(base.collision[0].mesh);
+  EXPECT_EQ(base.collision[0].mesh->triangleCount(), 4u);  // the tetrahedron's 4 faces, not the box's 12
+}
+
+}  // namespace
+}  // namespace regrip::grasps
