@@ -27,7 +27,7 @@ namespace {
 
 struct BenchOmplOptions {
   std::string puzzle;
-  std::vector<std::string> problems{"change", "flip", "dhook"};
+  std::vector<std::string> problems;  ///< empty: every problem of the puzzle's problems.yaml
   std::vector<std::string> planners{"RRTConnect"};
   double time_s = 60;
   int runs = 5;
@@ -41,6 +41,12 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// The problems a bench runs: those named by --problem, else all of the puzzle's
+/// (a puzzle of its own needs no --problem).
+std::vector<std::string> problemsOrAll(const scene::Puzzle& pz, const std::vector<std::string>& named) {
+  return named.empty() ? pz.problems.names() : named;
 }
 
 /// @throws InputError naming --planner for a name OMPL's support does not know.
@@ -72,7 +78,7 @@ void benchOmpl(const BenchOmplOptions& o) {
   if (!o.json)
     std::printf("%-12s %-16s %5s %7s %11s %17s   (budget %g s a run; unsolved runs count as the budget)\n", "planner",
                 "problem", "runs", "solved", "median_s", "collision_checks", o.time_s);
-  for (const auto& name : o.problems) {
+  for (const auto& name : problemsOrAll(pz, o.problems)) {
     const scene::Problem& problem = pz.problems.get(name);
     scene::validateProblem(pz, problem);
     const auto world = pz.worldFor(problem);
@@ -113,7 +119,7 @@ void benchOmpl(const BenchOmplOptions& o) {
 
 struct BenchObjectOptions {
   std::string puzzle, store;
-  std::vector<std::string> problems{"change", "flip", "dhook", "change_obstacle"};
+  std::vector<std::string> problems;  ///< empty: every problem of the puzzle's problems.yaml
   std::vector<std::string> planners{"RRTConnect"};
   int runs = 200, ompl_runs = 3;
   double ompl_time_s = 10;
@@ -269,7 +275,7 @@ void benchPerturbed(const BenchObjectOptions& o) {
   const BenchRoadmap& rm = setup.roadmap;
   const roadmap::Graph& graph = rm.graph;
   std::ofstream rec = openRecords(o.records);
-  const scene::PerturbParams& pp = o.perturbation;
+  const scene::PerturbParams pp = o.perturbation.resolved(pz.scene.metric_length);
   const double budget = o.ompl_time_s;
   const int ompl_pairs = o.ompl_pairs < 0 ? o.perturb : std::min(o.ompl_pairs, o.perturb);
   nlohmann::json rows = nlohmann::json::array(), queries = nlohmann::json::array();
@@ -279,10 +285,10 @@ void benchPerturbed(const BenchObjectOptions& o) {
         "perturbation: offset in a ball of %g m, turn in +-%g rad about body axis (%g, %g, %g), tilt up to %g rad; "
         "seed %u; budget %g s a run (unsolved runs count as the budget)\n"
         "%-16s %5s %9s %9s | %-11s %5s %6s %5s %11s %11s %13s\n",
-        rm.source.c_str(), graph.vertexCount(), graph.edgeCount(), rm.build_s, pp.offset_m, pp.turn_rad,
+        rm.source.c_str(), graph.vertexCount(), graph.edgeCount(), rm.build_s, *pp.offset_m, pp.turn_rad,
         pp.body_axis.x(), pp.body_axis.y(), pp.body_axis.z(), pp.tilt_rad, o.seed, budget, "problem", "pairs",
         "rej_start", "rej_goal", "planner", "runs", "solved", "rate", "median_s", "mean_s", "not_joined_s/g");
-  for (const auto& name : o.problems) {
+  for (const auto& name : problemsOrAll(pz, o.problems)) {
     const scene::Problem& problem = pz.problems.get(name);
     const auto drawn = scene::perturbProblem(pz, problem, o.perturb, pp, o.seed);
     const int pairs = int(drawn.problems.size());
@@ -392,7 +398,7 @@ void benchPerturbed(const BenchObjectOptions& o) {
     std::cout << nlohmann::json{{"bench", "object_perturbed"},
                                 {"seed", o.seed},
                                 {"perturbation",
-                                 {{"offset_m", pp.offset_m},
+                                 {{"offset_m", *pp.offset_m},
                                   {"turn_rad", pp.turn_rad},
                                   {"tilt_rad", pp.tilt_rad},
                                   {"body_axis", {pp.body_axis.x(), pp.body_axis.y(), pp.body_axis.z()}}}},
@@ -425,7 +431,7 @@ void benchObject(const BenchObjectOptions& o) {
         "%-16s %6s %7s %11s %11s %9s | %-11s %5s %7s %10s %10s\n",
         rm.source.c_str(), graph.vertexCount(), graph.edgeCount(), rm.build_s, "problem", "runs", "solved", "median_ms",
         "p95_ms", "length", "ompl", "runs", "solved", "median_s", "ratio");
-  for (const auto& name : o.problems) {
+  for (const auto& name : problemsOrAll(pz, o.problems)) {
     const scene::Problem& problem = pz.problems.get(name);
     scene::validateProblem(pz, problem);
     const object_planning::ProblemWorlds worlds(pz, problem);
@@ -470,7 +476,7 @@ void addBenchCommands(CLI::App& app) {
   auto* om =
       b->add_subcommand("ompl", "run OMPL planners directly on the object-only problem, with our collision checking");
   addPuzzleOption(*om, o.puzzle);
-  om->add_option("--problem", o.problems, "problem name(s); default: change flip dhook");
+  om->add_option("--problem", o.problems, "problem name(s); default: every problem of the puzzle");
   om->add_option("--planner", o.planners, "planner name(s): RRTConnect BiTRRT BKPIECE1 KPIECE1 PRM LazyPRM RRT SBL");
   om->add_option("--time", o.time_s, "wall-time budget per run [s]")->capture_default_str();
   om->add_option("--runs", o.runs, "runs per planner and problem")->capture_default_str();
@@ -483,7 +489,7 @@ void addBenchCommands(CLI::App& app) {
                                 "our object-level query on the roadmap beside OMPL planners, same problem and process");
   addPuzzleOption(*obj, ob.puzzle);
   obj->add_option("--store", ob.store, "roadmap store (default: grow one from the puzzle's queries.yaml, timed)");
-  obj->add_option("--problem", ob.problems, "problem name(s); default: all four");
+  obj->add_option("--problem", ob.problems, "problem name(s); default: every problem of the puzzle");
   obj->add_option("--runs", ob.runs, "our queries per problem")->capture_default_str();
   obj->add_option("--planner", ob.planners, "OMPL planner(s) to compare with")->capture_default_str();
   obj->add_option("--ompl-time", ob.ompl_time_s, "OMPL budget per run [s]")->capture_default_str();
@@ -496,8 +502,8 @@ void addBenchCommands(CLI::App& app) {
                   "N > 0: N (start, goal) pairs per problem perturbed within their cages instead of the problem's "
                   "own; --runs and --ompl-runs are then unused")
       ->capture_default_str();
-  obj->add_option("--offset", ob.perturbation.offset_m, "--perturb: radius of the position offset ball [m]")
-      ->capture_default_str();
+  obj->add_option("--offset", ob.perturbation.offset_m,
+                  "--perturb: radius of the position offset ball [m]; default 0.1 L (0.005 for ring_card)");
   obj->add_option("--turn", ob.perturbation.turn_rad,
                   "--perturb: turn about the object's local z (the ring's axis) up to +- [rad]")
       ->capture_default_str();

@@ -19,7 +19,7 @@ namespace {
 
 struct BenchSolveOptions {
   std::string puzzle, robot, store, records, evaluation = "sequential";
-  std::vector<std::string> problems{"change", "flip", "dhook", "change_obstacle"};
+  std::vector<std::string> problems;  ///< empty: every problem of the puzzle's problems.yaml
   std::vector<std::string> ms{"8", "all"};
   int runs = 5, threads = 1, max_paths = 8;
   double time_s = 120;
@@ -32,13 +32,13 @@ void benchSolve(const BenchSolveOptions& o) {
   params.base.loop.search.threads = o.threads;
   params.base.loop.time_budget_s = o.time_s;
   params.base.loop.max_object_paths = o.max_paths;
-  params.problems = o.problems;
   params.ms.clear();
   for (const auto& m : o.ms) params.ms.push_back(parseMOption(m));
   params.runs = o.runs;
-  params.validate();
 
   const BenchStore bs = openBenchStore(o.puzzle, o.robot, o.store, o.problems);
+  params.problems = o.problems.empty() ? bs.puzzle.problems.names() : o.problems;
+  params.validate();
   std::ofstream rec;
   if (!o.records.empty()) {
     rec.open(o.records, std::ios::app);
@@ -102,7 +102,7 @@ void addSolveBenchCommands(CLI::App& bench) {
   addPuzzleOption(*s, o.puzzle);
   addRobotOption(*s, o.robot);
   s->add_option("--store", o.store, "roadmap store with zones (default: the one `regrip solve` uses, built once)");
-  s->add_option("--problem", o.problems, "problem name(s); default: change flip dhook change_obstacle");
+  s->add_option("--problem", o.problems, "problem name(s); default: every problem of the puzzle");
   s->add_option("--runs", o.runs, "runs per problem and m; run r uses seed r")->capture_default_str();
   s->add_option("--m", o.ms, "m value(s): numbers or 'all'; default: 8 all");
   s->add_option("--threads", o.threads, "threads for the candidates of a selection (0: all cores)")

@@ -98,8 +98,9 @@ void addPlanCommands(CLI::App& app) {
   ob->add_flag("--shortcut", o.shortcut, "shorten the path with OMPL's simplifier (re-validated)");
   ob->add_flag("--json", o.json, "print one JSON object: status, path, length, timings, counts");
   ob->add_option("--seed", o.seed, "seed (shortcutting)")->capture_default_str();
-  ob->add_option("--bump-height", o.params.bump_height, "q of the cost bump")->capture_default_str();
-  ob->add_option("--bump-radius", o.params.bump_radius, "r of the cost bump [m, metric]")->capture_default_str();
+  ob->add_option("--bump-height", o.params.bump_height,
+                 "q of the cost bump [m, metric]; default 20 L (1 for ring_card)");
+  ob->add_option("--bump-radius", o.params.bump_radius, "r of the cost bump [m, metric]; default 0.6 L (0.03)");
   ob->callback([] { planObject(o); });
   addPlanValidateCommand(*pl);
 }

@@ -53,10 +53,10 @@ int build(const BuildOptions& o) {
                o.store.c_str(), graph.vertexCount(), queries.count() - o.random, o.random, o.sampler.c_str(),
                static_cast<unsigned long long>(o.seed));
 
-  const roadmap::GrowParams& gp = o.grow;
+  const roadmap::GrowParams gp = o.grow.resolved(pz.scene.metric_length);  // as recorded: the radius used
   auto commit = [&](const roadmap::Graph& g, const roadmap::GrowStep& step) {
     const double total = previous + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    nlohmann::json params{{"radius", gp.radius},
+    nlohmann::json params{{"radius", *gp.radius},
                           {"cycle_factor", gp.cycle_factor},
                           {"max_near", gp.max_near},
                           {"planner", gp.planner},
@@ -173,7 +173,7 @@ void addRoadmapCommands(CLI::App& app) {
   b->add_option("--random", o.random, "random queries between sampled valid configurations")->capture_default_str();
   b->add_option("--sampler", o.sampler, "sampler for random queries: uniform, gaussian, bridge")->capture_default_str();
   b->add_option("--seed", o.seed, "seed")->capture_default_str();
-  b->add_option("--radius", o.grow.radius, "near-set radius r [m, metric]")->capture_default_str();
+  b->add_option("--radius", o.grow.radius, "near-set radius r [m, metric]; default 1.2 L (0.06 for ring_card)");
   b->add_option("--cycle-factor", o.grow.cycle_factor, "useful-cycle factor K")->capture_default_str();
   b->add_option("--planner", o.grow.planner, "OMPL planner of RunPlanner")->capture_default_str();
   b->add_option("--planner-time", o.grow.planner_time_s, "wall-time guard per planner call [s]")->capture_default_str();

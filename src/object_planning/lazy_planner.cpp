@@ -8,6 +8,7 @@
 #include "regrip/core/error.hpp"
 #include "regrip/core/interpolation.hpp"
 #include "regrip/roadmap/search.hpp"
+#include "regrip/scene/scene.hpp"
 
 namespace regrip::object_planning {
 
@@ -28,13 +29,14 @@ void LazyPlannerParams::validate() const {
   };
   if (connect_k < 1) throw InputError("", "connect_k", "must be at least 1");
   if (connect_enough < 1) throw InputError("", "connect_enough", "must be at least 1");
-  pos(connect_radius, "connect_radius");
-  pos(bump_radius, "bump_radius");
-  pos(unbump_radius, "unbump_radius");
+  if (connect_radius) pos(*connect_radius, "connect_radius");
+  if (bump_radius) pos(*bump_radius, "bump_radius");
+  if (unbump_radius) pos(*unbump_radius, "unbump_radius");
   if (!(cost_weight >= 0) || !std::isfinite(cost_weight)) throw InputError("", "cost_weight", "must be >= 0");
   if (!(edge_cost_weight >= 0) || !std::isfinite(edge_cost_weight))
     throw InputError("", "edge_cost_weight", "must be >= 0");
-  if (!(bump_height >= 0) || !std::isfinite(bump_height)) throw InputError("", "bump_height", "must be >= 0");
+  if (bump_height && (!(*bump_height >= 0) || !std::isfinite(*bump_height)))
+    throw InputError("", "bump_height", "must be >= 0");
   if (max_candidates < 1) throw InputError("", "max_candidates", "must be at least 1");
 }
 
@@ -61,6 +63,18 @@ double WorldOracle::firstInvalidFraction(const Configuration& a, const Configura
   return std::min(1.0, t + 1.0 / n);
 }
 
+LazyPlannerParams LazyPlannerParams::resolved(double metric_length) const {
+  // The values tuned on the ring-and-card puzzle (L = 0.05) times L / 0.05: exactly
+  // them there (scene/scene.hpp, kReferenceMetricLength).
+  const double s = scene::lengthScale(metric_length);
+  LazyPlannerParams p = *this;
+  if (!p.connect_radius) p.connect_radius = 0.15 * s;  // 3 L
+  if (!p.bump_height) p.bump_height = 1.0 * s;         // 20 L
+  if (!p.bump_radius) p.bump_radius = 0.03 * s;        // 0.6 L
+  if (!p.unbump_radius) p.unbump_radius = 0.01 * s;    // 0.2 L
+  return p;
+}
+
 LazyPlanner::LazyPlanner(LazyPlannerParams params) : params_(params) { params_.validate(); }
 
 void LazyPlanner::bump(const roadmap::Graph& graph, roadmap::LearnedCosts& costs, const Configuration& y, double sign,
@@ -70,10 +84,11 @@ void LazyPlanner::bump(const roadmap::Graph& graph, roadmap::LearnedCosts& costs
   // and to every edge: a few thousand metric evaluations cost microseconds. One
   // rule for both (lazy_planner.hpp): an unbump lowers every edge near y too, not
   // only the path's own, so an edge nobody uses again can still recover.
-  const double r = sign > 0 ? params_.bump_radius : params_.unbump_radius;
+  const LazyPlannerParams p = params_.resolved(graph.metric().L());
+  const double r = sign > 0 ? *p.bump_radius : *p.unbump_radius;
   auto apply = [&](double& c, const Configuration& x) {
     const double d = graph.metric()(x, y) / r;
-    c = std::max(0.0, c + sign * params_.bump_height / (1.0 + d * d));
+    c = std::max(0.0, c + sign * *p.bump_height / (1.0 + d * d));
   };
   for (VertexId x = 0; x < graph.vertexCount(); ++x) apply(costs.vertex[x], graph.vertex(x));
   for (roadmap::EdgeId e = 0; e < graph.edgeCount(); ++e) {
@@ -114,23 +129,24 @@ struct Query {
 /// roadmap vertex uses it; joining stops after `connect_enough` valid edges.
 void joinEndpoints(Query& q, const LazyPlannerParams& p, const ValidityOracle& oracle, ObjectPlanStats& stats) {
   const Metric& m = q.graph.metric();
+  const double same = 1e-12 * scene::lengthScale(m.L());  // an endpoint that is a vertex, up to rounding
   auto join = [&](VertexId self, const Configuration& X) {
     int joined = 0;
     for (VertexId v : q.graph.nearestK(X, p.connect_k)) {
       const double d = m(X, q.graph.vertex(v));
-      if (d > p.connect_radius || joined >= p.connect_enough) break;
+      if (d > *p.connect_radius || joined >= p.connect_enough) break;
       ++stats.edges_checked;
-      if (d < 1e-12 ? oracle.stateValid(X) : oracle.motionValid(X, q.graph.vertex(v))) {
+      if (d < same ? oracle.stateValid(X) : oracle.motionValid(X, q.graph.vertex(v))) {
         q.sg.extra_edges.push_back({self, v, d});
         ++joined;
-        if (d < 1e-12) break;
+        if (d < same) break;
       }
     }
   };
   const Configuration &start = q.sg.extra_vertices[0], &goal = q.sg.extra_vertices[1];
   join(q.S, start);
   join(q.G, goal);
-  if (m(start, goal) <= p.connect_radius) {
+  if (m(start, goal) <= *p.connect_radius) {
     ++stats.edges_checked;
     if (oracle.motionValid(start, goal)) q.sg.extra_edges.push_back({q.S, q.G, m(start, goal)});
   }
@@ -187,7 +203,7 @@ ObjectPlan LazyPlanner::plan(const roadmap::Graph& graph, roadmap::LearnedCosts&
   ObjectPlan out;
   Query q(graph, start, goal);
   auto t = Clock::now();
-  joinEndpoints(q, params_, query_oracle, out.stats);
+  joinEndpoints(q, params_.resolved(graph.metric().L()), query_oracle, out.stats);
   out.stats.connect_s = since(t);
   if (!q.touches(q.S)) {
     out.status = ObjectPlanStatus::kStartNotConnected;

@@ -8,6 +8,7 @@
 #include "regrip/core/error.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
 #include "regrip/roadmap/search.hpp"
+#include "regrip/scene/scene.hpp"
 
 namespace regrip::roadmap {
 
@@ -15,26 +16,32 @@ void GrowParams::validate() const {
   auto pos = [](double v, const char* f) {
     if (!(v > 0) || !std::isfinite(v)) throw InputError("", f, "must be a positive number");
   };
-  pos(radius, "radius");
+  if (radius) pos(*radius, "radius");
   pos(cycle_factor, "cycle_factor");
   pos(planner_time_s, "planner_time_s");
   if (cycle_factor < 1) throw InputError("", "cycle_factor", "must be at least 1");
   if (max_near < 1) throw InputError("", "max_near", "must be at least 1");
 }
 
+GrowParams GrowParams::resolved(double metric_length) const {
+  GrowParams p = *this;
+  if (!p.radius) p.radius = 0.06 * scene::lengthScale(metric_length);  // 1.2 L
+  return p;
+}
+
 RoadmapGrower::RoadmapGrower(const collision::CollisionWorld& world, GrowParams params)
-    : world_(world), params_(std::move(params)) {
+    : world_(world), params_(params.resolved(world.metric().L())) {
   params_.validate();
 }
 
 std::optional<VertexId> RoadmapGrower::existing(const Graph& graph, const Configuration& q) const {
-  for (VertexId v : graph.near(q, 1e-9)) return v;
+  for (VertexId v : graph.near(q, 1e-9 * scene::lengthScale(world_.metric().L()))) return v;
   return std::nullopt;
 }
 
 VertexId RoadmapGrower::addConnected(Graph& graph, const Configuration& q, int& edges_added) const {
   if (auto v = existing(graph, q)) return *v;
-  std::vector<VertexId> near = graph.near(q, params_.radius);
+  std::vector<VertexId> near = graph.near(q, *params_.radius);
   if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
   const VertexId v = graph.addVertex(q);
   for (VertexId n : near)
@@ -46,7 +53,7 @@ VertexId RoadmapGrower::addConnected(Graph& graph, const Configuration& q, int& 
 }
 
 bool RoadmapGrower::usefulCycle(const Graph& graph, const Configuration& q) const {
-  std::vector<VertexId> near = graph.near(q, params_.radius);
+  std::vector<VertexId> near = graph.near(q, *params_.radius);
   if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
   const auto comp = graph.components();
   // The two nearest vertices q sees that share a component.
@@ -83,7 +90,7 @@ double RoadmapGrower::roadmapDistance(const Graph& graph, const Configuration& a
       sg.extra_edges.push_back({self, *v, 0.0});
       continue;
     }
-    std::vector<VertexId> near = graph.near(X, params_.radius);
+    std::vector<VertexId> near = graph.near(X, *params_.radius);
     if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
     for (VertexId n : near)
       if (world_.isMotionValid(X, graph.vertex(n)))
@@ -117,7 +124,7 @@ void RoadmapGrower::addSparse(Graph& graph, VertexId a, VertexId b, const std::v
     // Join the new vertex to roadmap vertices of other components it sees: that is
     // where a sparse roadmap gains connectivity (visibility rule).
     const auto comp = graph.components();
-    std::vector<VertexId> near = graph.near(path[j], params_.radius);
+    std::vector<VertexId> near = graph.near(path[j], *params_.radius);
     if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
     for (VertexId n : near)
       if (n != v && comp[n] != comp[v] && world_.isMotionValid(path[j], graph.vertex(n))) {
@@ -142,7 +149,7 @@ GrowResult RoadmapGrower::grow(Graph& graph, const Configuration& qs, const Conf
 
   // Step 1-2: near sets, their components, the visibility and useful-cycle rules.
   auto limitedNear = [&](const Configuration& q) {
-    auto n = graph.near(q, params_.radius);
+    auto n = graph.near(q, *params_.radius);
     if (int(n.size()) > params_.max_near) n.resize(params_.max_near);
     return n;
   };

@@ -1,12 +1,14 @@
 #include "regrip/roadmap/samplers.hpp"
 
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
 #include <ompl/base/samplers/BridgeTestValidStateSampler.h>
 #include <ompl/base/samplers/GaussianValidStateSampler.h>
 #include <ompl/base/samplers/UniformValidStateSampler.h>
 
 #include "regrip/core/error.hpp"
 #include "regrip/roadmap/ompl_adapter.hpp"
+#include "regrip/scene/scene.hpp"
 
 namespace regrip::roadmap {
 
@@ -36,10 +38,37 @@ struct ValidConfigurationSampler::Impl {
   ob::State* state = nullptr;
 };
 
+namespace {
+
+/// OMPL's SE(3) sampler with the Gaussian spread made scale-free. OMPL's compound
+/// sampler gives each subspace stdDev * w_i / (w_0 + w_1), w = (1, 2 L) the
+/// metric's weights (ompl_adapter.cpp): on a scene k times larger the position
+/// spread would not grow k times and the rotation spread would. Here the
+/// importances are those at the reference L (kReferenceMetricLength), the
+/// position's times lengthScale(L): on the ring-and-card puzzle exactly OMPL's, and
+/// elsewhere the same samples scaled. Sub-samplers are made in OMPL's order (the
+/// compound first, then each subspace's), so the seeds they draw are OMPL's too.
+void useScaleFreeGaussian(ob::StateSpace& space, double metric_length) {
+  const double w_rot = 2.0 * scene::kReferenceMetricLength, sum = 1.0 + w_rot;
+  const double position = (1.0 / sum) * scene::lengthScale(metric_length), rotation = w_rot / sum;
+  space.setStateSamplerAllocator([position, rotation](const ob::StateSpace* s) {
+    auto sampler = std::make_shared<ob::CompoundStateSampler>(s);
+    const auto* c = s->as<ob::CompoundStateSpace>();
+    sampler->addSampler(c->getSubspace(0)->allocStateSampler(), position);
+    sampler->addSampler(c->getSubspace(1)->allocStateSampler(), rotation);
+    return sampler;
+  });
+}
+
+}  // namespace
+
 ValidConfigurationSampler::ValidConfigurationSampler(const collision::CollisionWorld& world, SamplerKind kind)
     : impl_(std::make_unique<Impl>()) {
-  constexpr double kStdDev = 0.01;  // [m]: a few tube radii, see the header
+  // OMPL's stdDev, split over position and rotation as above: at L = 0.05 a position
+  // spread of 0.0091 m (a few tube radii) and a rotation spread of 0.00091 rad.
+  constexpr double kStdDev = 0.01;
   impl_->si = makeSpaceInformation(world);
+  useScaleFreeGaussian(*impl_->si->getStateSpace(), world.metric().L());
   switch (kind) {
     case SamplerKind::kUniform:
       impl_->sampler = std::make_shared<ob::UniformValidStateSampler>(impl_->si.get());

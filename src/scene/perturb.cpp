@@ -17,7 +17,7 @@ void finiteNonNegative(double v, const char* field) {
 }  // namespace
 
 void PerturbParams::validate() const {
-  finiteNonNegative(offset_m, "offset_m");
+  if (offset_m) finiteNonNegative(*offset_m, "offset_m");
   finiteNonNegative(turn_rad, "turn_rad");
   if (turn_rad > std::numbers::pi) throw InputError("", "turn_rad", "must be at most pi");
   finiteNonNegative(tilt_rad, "tilt_rad");
@@ -25,6 +25,12 @@ void PerturbParams::validate() const {
   if (!body_axis.allFinite()) throw InputError("", "body_axis", "must be finite");
   if (body_axis.norm() < 1e-9) throw InputError("", "body_axis", "must not be zero");
   if (max_draws_per_accept < 1) throw InputError("", "max_draws_per_accept", "must be at least 1");
+}
+
+PerturbParams PerturbParams::resolved(double metric_length) const {
+  PerturbParams p = *this;
+  if (!p.offset_m) p.offset_m = 0.005 * lengthScale(metric_length);  // 0.1 L
+  return p;
 }
 
 const char* toString(PerturbStatus s) {
@@ -41,7 +47,8 @@ Configuration drawPerturbation(const Configuration& X, const PerturbParams& para
   // Uniform in the ball: a uniform direction, and a radius whose cube is uniform
   // (the volume within radius r grows as r^3).
   const Eigen::Vector3d dir = rng.unitVector();
-  const double r = params.offset_m * std::cbrt(rng.uniform01());
+  REGRIP_CHECK(params.offset_m.has_value(), "offset_m must be set (PerturbParams::resolved)");
+  const double r = *params.offset_m * std::cbrt(rng.uniform01());
   const Eigen::Vector3d a = params.body_axis.normalized();
   const double turn = rng.uniform(-params.turn_rad, params.turn_rad);
   // The tilt axis: uniform on the circle of unit vectors perpendicular to a.
@@ -58,15 +65,16 @@ PerturbResult perturbWithinCage(const collision::CollisionWorld& world, const Co
   params.validate();
   REGRIP_CHECK(count >= 0, "count must not be negative");
   REGRIP_CHECK(world.isValid(X), "the configuration to perturb must be valid in the world");
+  const PerturbParams p = params.resolved(world.metric().L());
   PerturbResult out;
-  const long long limit = static_cast<long long>(count) * params.max_draws_per_accept;
+  const long long limit = static_cast<long long>(count) * p.max_draws_per_accept;
   while (int(out.configurations.size()) < count) {
     if (out.draws >= limit) {
       out.status = PerturbStatus::kDrawLimit;
       break;
     }
     ++out.draws;
-    const Configuration Y = drawPerturbation(X, params, rng);
+    const Configuration Y = drawPerturbation(X, p, rng);
     if (!world.isValid(Y)) {
       ++out.rejected_invalid;
     } else if (!world.isMotionValid(X, Y)) {

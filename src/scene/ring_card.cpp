@@ -51,7 +51,9 @@ RingCardLayout RingCardLayout::fromPuzzle(const Puzzle& pz) {
 std::vector<KeyframeChain> ringCardChains(const Puzzle& pz) {
   const RingCardLayout L = RingCardLayout::fromPuzzle(pz);
   const double outer = L.ring_radius + L.tube_radius;
-  const double margin = 0.008;
+  // Lengths tuned on the bundled puzzle, scaled with its L (scene.hpp, lengthScale).
+  const double scale = lengthScale(pz.scene.metric_length);
+  const double margin = 0.008 * scale;
   const double z_hooked = L.hole_a.z() + L.ring_radius;
   const double z_over_ridge = L.ridge_top + outer + margin;  // centre height that clears the ridge
   std::vector<KeyframeChain> out;
@@ -93,7 +95,7 @@ std::vector<KeyframeChain> ringCardChains(const Puzzle& pz) {
       c.rotate(kZ, first_spin).rotateAbout(kY, swing, L.hole_b);
       c.spin(kZ, kPi / 2).spin(kZ, kPi / 2);
       c.translate({0, 0, L.card_top + L.tube_radius + margin - L.hole_b.z()});
-      c.moveTo({c.current().p.x(), 0, L.ridge_top + outer + 0.05});
+      c.moveTo({c.current().p.x(), 0, L.ridge_top + outer + 0.05 * scale});
       return c.build();
     };
     const KeyframeChain from_start = release(p.start, kPi / 2, "dhook");
@@ -115,7 +117,7 @@ std::vector<KeyframeChain> ringCardChains(const Puzzle& pz) {
   {
     const Problem& p = pz.problems.get("change_obstacle");
     const double x_left = L.card_left - L.tube_radius - margin, x_right = L.card_right + L.tube_radius + margin;
-    const double y_front = 0.10;
+    const double y_front = 0.10 * scale;
     ChainBuilder c("change_obstacle", p.start);
     c.spin(kZ, -kPi / 2).moveTo({x_left, 0, z_hooked}).moveTo({x_left, y_front, z_hooked});
     c.moveTo({x_right, y_front, z_hooked}).moveTo({x_right, 0, z_hooked}).moveTo({L.hole_b.x(), 0, z_hooked});

@@ -35,6 +35,18 @@ void checkFormat(const Reader& top, const char* expected) {
   if (f != expected) top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + expected + "')");
 }
 
+}  // namespace
+
+geometry::Mesh recenteredAtCentroid(geometry::Mesh mesh) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& v : mesh.vertices) c += v;
+  if (!mesh.vertices.empty()) c /= double(mesh.vertices.size());
+  for (auto& v : mesh.vertices) v -= c;
+  return mesh;
+}
+
+namespace {
+
 geometry::Shape readShape(const Reader& r, const fs::path& baseDir, std::string& type) {
   type = r["type"].string();
   if (type == "box") {
@@ -81,14 +93,28 @@ geometry::Shape readShape(const Reader& r, const fs::path& baseDir, std::string&
     return geometry::Shape::fromMesh(geometry::torusArc(P));
   }
   if (type == "mesh") {
-    r.onlyKeys({"type", "file", "scale"});
+    r.onlyKeys({"type", "file", "scale", "recenter", "pose"});
     const fs::path file = baseDir / r["file"].string();
     const double scale = r.has("scale") ? r["scale"].positive() : 1.0;
+    geometry::Mesh mesh;
     try {
-      return geometry::Shape::fromMesh(geometry::loadMesh(file, scale));
+      mesh = geometry::loadMesh(file, scale);
     } catch (const InputError& e) {
       throw InputError(r.file(), r.path() + ".file", e.message() + " (" + file.string() + ")");
     }
+    // The mesh's own frame M placed in the object frame O (docs/formats.md, "Mesh
+    // shapes"): first `recenter`, then `pose` (X_OM).
+    if (r.has("recenter")) {
+      const std::string how = r["recenter"].string();
+      if (how != "centroid") r["recenter"].fail("unknown recenter '" + how + "' (centroid)");
+      if (mesh.vertices.empty()) r["file"].fail("the mesh has no vertices to recentre");
+      mesh = recenteredAtCentroid(mesh);
+    }
+    if (r.has("pose")) {
+      const Configuration X_OM = r["pose"].pose();
+      for (auto& v : mesh.vertices) v = X_OM * v;
+    }
+    return geometry::Shape::fromMesh(std::move(mesh));
   }
   r["type"].fail("unknown shape type '" + type + "' (box, plate_with_holes, torus_arc, mesh)");
 }
@@ -263,6 +289,12 @@ ProblemSet loadProblems(const fs::path& file) {
 }
 
 const Problem& ProblemSet::get(const std::string& name) const { return problems[indexOf(name)]; }
+
+std::vector<std::string> ProblemSet::names() const {
+  std::vector<std::string> n;
+  for (const auto& p : problems) n.push_back(p.name);
+  return n;
+}
 
 std::size_t ProblemSet::indexOf(const std::string& name) const {
   std::string names;

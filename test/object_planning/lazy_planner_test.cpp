@@ -108,10 +108,10 @@ TEST(LazyPlanner, AvoidsAnInvalidVertexAndBumpsAroundIt) {
   EXPECT_EQ(r.stats.invalid_vertices, 1);
   // c_b(x, y) = q / (1 + (d(x, y) / r)^2) on every vertex x, y = vertex 2.
   for (VertexId x = 0; x < g.vertexCount(); ++x) {
-    const double d = g.metric()(g.vertex(x), g.vertex(2)) / p.bump_radius;
-    EXPECT_NEAR(costs.vertex.at(x), p.bump_height / (1 + d * d), 1e-12) << x;
+    const double d = g.metric()(g.vertex(x), g.vertex(2)) / *p.bump_radius;
+    EXPECT_NEAR(costs.vertex.at(x), *p.bump_height / (1 + d * d), 1e-12) << x;
   }
-  EXPECT_NEAR(costs.vertex.at(2), p.bump_height, 1e-12);
+  EXPECT_NEAR(costs.vertex.at(2), *p.bump_height, 1e-12);
 }
 
 TEST(LazyPlanner, FlagsResetAfterTheQueryCostsDoNot) {
@@ -370,13 +370,13 @@ TEST(LazyPlanner, BumpOnAnInvalidEdgeLandsAtItsFirstInvalidState) {
   const std::vector<std::pair<VertexId, double>> dist{
       {A, 0.1}, {B, 0.3}, {c, std::hypot(0.1, 0.1)}, {d, std::hypot(0.3, 0.1)}, {P, 0.02}, {Q, std::hypot(0.2, 0.02)}};
   for (const auto& [x, dx] : dist) {
-    const double k = dx / p.bump_radius;
-    EXPECT_NEAR(costs.vertex[x], p.bump_height / (1 + k * k), 1e-12) << x;
+    const double k = dx / *p.bump_radius;
+    EXPECT_NEAR(costs.vertex[x], *p.bump_height / (1 + k * k), 1e-12) << x;
   }
   EXPECT_GT(costs.vertex[P], 2 * costs.vertex[Q]);
   EXPECT_EQ(std::max_element(costs.vertex.begin(), costs.vertex.end()) - costs.vertex.begin(), P);
   // The edge itself is bumped at its midpoint (0.2, 0), 0.1 from y.
-  EXPECT_NEAR(costs.edge[0], p.bump_height / (1 + 4.0), 1e-12);
+  EXPECT_NEAR(costs.edge[0], *p.bump_height / (1 + 4.0), 1e-12);
 }
 
 }  // namespace

@@ -56,7 +56,7 @@ TEST(Perturb, DrawsStayWithinTheOffsetBallAndTurnAboutTheBodyAxis) {
   double max_offset = 0, max_turn = 0;
   for (const auto& Y : r.configurations) {
     const double d = (Y.p - X.p).norm();
-    EXPECT_LE(d, p.offset_m + 1e-15);
+    EXPECT_LE(d, *p.offset_m + 1e-15);
     max_offset = std::max(max_offset, d);
     // The relative rotation in the body frame, R^-1 R', is a rotation about z.
     const Eigen::AngleAxisd rel(X.q.inverse() * Y.q);
@@ -67,7 +67,7 @@ TEST(Perturb, DrawsStayWithinTheOffsetBallAndTurnAboutTheBodyAxis) {
     max_turn = std::max(max_turn, rel.angle());
   }
   // 200 draws fill their ranges: P(every offset < 0.9 r) = 0.729^200, P(every |turn| < 0.9 t) = 0.9^200.
-  EXPECT_GT(max_offset, 0.9 * p.offset_m);
+  EXPECT_GT(max_offset, 0.9 * *p.offset_m);
   EXPECT_GT(max_turn, 0.9 * p.turn_rad);
 }
 
@@ -80,7 +80,7 @@ TEST(Perturb, OffsetsAreUniformInTheBallNotOnItsRadius) {
   Rng rng(3);
   const auto r = perturbWithinCage(w, at(0), 2000, p, rng);
   int inner = 0;
-  for (const auto& Y : r.configurations) inner += Y.p.norm() < 0.5 * p.offset_m;
+  for (const auto& Y : r.configurations) inner += Y.p.norm() < 0.5 * *p.resolved(w.metric().L()).offset_m;
   EXPECT_NEAR(inner, 250, 60);  // sd = sqrt(2000 * 1/8 * 7/8) = 15
 }
 

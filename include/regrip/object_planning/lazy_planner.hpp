@@ -32,6 +32,7 @@
 // away on that roadmap); unbumping as widely as we bump wiped every learned cost
 // within a run or two, so the planner went back into the obstacle.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,32 +66,41 @@ class WorldOracle : public ValidityOracle {
   const collision::CollisionWorld& world_;
 };
 
+// Lengths: connect_radius, bump_height and the radii are in metric units (m) when
+// set; left unset they are multiples of the scene's metric length L, the values
+// below for the ring-and-card puzzle (L = 0.05) times L / 0.05 (resolved(L);
+// docs/learning.md, "Units"), so a scene written in other units plans the same.
 struct LazyPlannerParams {
-  int connect_k = 10;             ///< nearest vertices tried when joining start / goal
-  int connect_enough = 3;         ///< ... stopping after this many valid edges
-  double connect_radius = 0.15;   ///< ... within this distance [metric units]
+  int connect_k = 10;      ///< nearest vertices tried when joining start / goal
+  int connect_enough = 3;  ///< ... stopping after this many valid edges
+  /// ... within this distance [metric units]; unset: 3 L (0.15 on the ring-and-card puzzle).
+  std::optional<double> connect_radius;
   double cost_weight = 1.0;       ///< weight of vertex costs against lengths
   double edge_cost_weight = 1.0;  ///< weight of edge costs against lengths
-  /// q of the cost bump and unbump [metric units of path length]: about the
-  /// detour a blocked route costs (on the ring-and-card roadmap the way round is
-  /// 0.45 longer than the straight slide), so that one run into an obstacle
-  /// outweighs it and the detour is kept after the obstacle is gone (paper Table II).
-  double bump_height = 1.0;
-  /// r of the cost bump [metric units]: about a third of the roadmap's typical edge
-  /// (0.06-0.1 on the ring-and-card roadmap), so that an invalid state reaches the
-  /// vertices of its own edge strongly (c_b = q / 2 at d = r) and the next vertex
-  /// but one hardly at all (c_b < q / 10 at d > 3 r).
-  double bump_radius = 0.03;
-  /// r of the unbump [metric units]: a third of the bump's, about 3 collision-check
-  /// steps: a valid configuration clears its own vertex (and edges through it
-  /// halfway at most, c_b(m) < q / 25 at an edge midpoint 0.05 away) and hardly
-  /// the blocked spot beside it (see above).
-  double unbump_radius = 0.01;
+  /// q of the cost bump and unbump [metric units of path length]; unset: 20 L (1.0
+  /// on the ring-and-card puzzle): about the detour a blocked route costs (there the
+  /// way round is 0.45 longer than the straight slide), so that one run into an
+  /// obstacle outweighs it and the detour is kept after the obstacle is gone (paper
+  /// Table II).
+  std::optional<double> bump_height;
+  /// r of the cost bump [metric units]; unset: 0.6 L (0.03): about a third of the
+  /// roadmap's typical edge (0.06-0.1 on the ring-and-card roadmap), so that an
+  /// invalid state reaches the vertices of its own edge strongly (c_b = q / 2 at
+  /// d = r) and the next vertex but one hardly at all (c_b < q / 10 at d > 3 r).
+  std::optional<double> bump_radius;
+  /// r of the unbump [metric units]; unset: 0.2 L (0.01), a third of the bump's,
+  /// about 3 collision-check steps: a valid configuration clears its own vertex (and
+  /// edges through it halfway at most, c_b(m) < q / 25 at an edge midpoint 0.05
+  /// away) and hardly the blocked spot beside it (see above).
+  std::optional<double> unbump_radius;
   int max_candidates = 500;       ///< candidate paths before giving up
   bool unbump_on_success = true;  ///< lower costs around a valid candidate's vertices
 
   /// @throws InputError naming the field for an invalid value.
   void validate() const;
+  /// A copy with every unset length filled in for metric length `metric_length`
+  /// (the planner uses its graph's L).
+  LazyPlannerParams resolved(double metric_length) const;
 };
 
 enum class ObjectPlanStatus { kSolved, kStartNotConnected, kGoalNotConnected, kNoPath, kCandidateLimit };
@@ -136,7 +146,7 @@ class LazyPlanner {
   /// adds sign * c_b(x, y) = sign * q / (1 + (d(x, y) / r)^2) to the cost of every
   /// vertex x of `graph`, and sign * c_b(m, y) to every edge, m its midpoint; a
   /// cost never goes below 0. q = bump_height; r = bump_radius for a bump (sign >
-  /// 0), unbump_radius for an unbump (sign < 0); |sign| scales q. sign = +1 bumps
+  /// 0), unbump_radius for an unbump (sign < 0), resolved for the graph's L; |sign| scales q. sign = +1 bumps
   /// (an invalid configuration on a candidate; a dead end of the grasp sequence
   /// search), sign = -1 unbumps (a valid candidate; a successful plan). Counts one
   /// event of `source` in costs.events. Cost: one metric evaluation per vertex and

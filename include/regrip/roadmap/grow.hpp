@@ -28,6 +28,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "regrip/collision/world.hpp"
@@ -36,7 +37,9 @@
 namespace regrip::roadmap {
 
 struct GrowParams {
-  double radius = 0.06;       ///< r: near-set radius [metric units, m]
+  /// r: near-set radius [metric units, m]. Unset: 1.2 L, L the scene's metric
+  /// length (0.06 on the ring-and-card puzzle; scene::lengthScale).
+  std::optional<double> radius;
   double cycle_factor = 2.0;  ///< K of the useful-cycle rule
   int max_near = 12;          ///< at most this many near vertices are tried per new vertex
   std::string planner = "RRTConnect";
@@ -49,6 +52,9 @@ struct GrowParams {
 
   /// @throws InputError (field named) for a non-positive or non-finite value.
   void validate() const;
+  /// A copy with the lengths left unset filled in for a scene of metric length
+  /// `metric_length` (what RoadmapGrower uses).
+  GrowParams resolved(double metric_length) const;
 };
 
 struct GrowResult {
@@ -82,7 +88,8 @@ class RoadmapGrower {
   /// Shortest roadmap distance a -> b, entering and leaving through the vertices
   /// within r that a and b see; infinity when the roadmap does not join them.
   double roadmapDistance(const Graph& graph, const Configuration& a, const Configuration& b) const;
-  /// A vertex at distance 0 from q, if any (so a query repeated adds nothing).
+  /// A vertex at distance 0 from q (within a rounding tolerance that scales with
+  /// the scene), if any (so a query repeated adds nothing).
   std::optional<VertexId> existing(const Graph& graph, const Configuration& q) const;
 
   const collision::CollisionWorld& world_;

@@ -23,8 +23,12 @@ const char* toString(SamplerKind kind);
 SamplerKind samplerKindFromName(const std::string& name, const std::string& field = "sampler");
 
 /// Draws valid configurations of `world`'s movable object. Gaussian and bridge
-/// use a standard deviation of 0.01 m (a few tube radii of the ring: samples land
-/// next to the card); each next() makes up to 1000 attempts. The world must
+/// draw the second state of a pair at a Gaussian offset with standard deviations
+/// 0.18 L in position (0.0091 m on the ring-and-card puzzle, L = 0.05: a few tube
+/// radii, so samples land next to the card) and 0.00091 rad in rotation -- OMPL's
+/// split of its stdDev 0.01 over the SE(3) weights (1, 2 L) there, kept scale-free
+/// (docs/formats.md, "Lengths that scale with the scene"); each next() makes up to
+/// 1000 attempts. The world must
 /// outlive the sampler. Not thread-safe (one per thread).
 class ValidConfigurationSampler {
  public:

@@ -23,6 +23,7 @@
 // blocked -- so the test is conservative: such draws are rejected and counted
 // (`rejected_motion`), never accepted in another cage.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "regrip/collision/world.hpp"
@@ -34,9 +35,10 @@ namespace regrip::scene {
 
 struct PerturbParams {
   /// Radius of the ball the position offset is uniform in [m], in the world frame
-  /// (the fixed object's). A few millimetres: the ring-and-card gaps leave 1.5-2 mm
-  /// a side across the card, 8 mm in a hole.
-  double offset_m = 0.005;
+  /// (the fixed object's). Unset: 0.1 L, L the scene's metric length (5 mm on the
+  /// ring-and-card puzzle, whose gaps leave 1.5-2 mm a side across the card, 8 mm
+  /// in a hole); resolved(L) fills it in.
+  std::optional<double> offset_m;
   /// The turn about `body_axis` is uniform in [-turn_rad, +turn_rad] [rad], at most
   /// pi. 0.35 rad (20 deg) slides a hooked ring a fifth of its radius through its
   /// hole.
@@ -54,6 +56,8 @@ struct PerturbParams {
   /// @throws InputError naming the field ("offset_m", "turn_rad", "tilt_rad",
   /// "body_axis", "max_draws_per_accept") for a NaN, negative or out-of-range value.
   void validate() const;
+  /// A copy with offset_m filled in for metric length `metric_length` when unset.
+  PerturbParams resolved(double metric_length) const;
 };
 
 enum class PerturbStatus {
@@ -74,7 +78,7 @@ struct PerturbResult {
 /// One draw without any check: X moved by the offset, turned and tilted as
 /// `params` says (q' = q * R_tilt * R_turn, both in the body frame). Consumes the
 /// same number of variates every call.
-/// @pre params.validate() passes.
+/// @pre params.validate() passes and params.offset_m is set (resolved).
 Configuration drawPerturbation(const Configuration& X, const PerturbParams& params, Rng& rng);
 
 /// `count` draws of X accepted by the cage test above (states and motions of

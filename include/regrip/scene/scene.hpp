@@ -14,6 +14,17 @@
 
 namespace regrip::scene {
 
+/// The metric length L the library's default lengths were tuned on: the
+/// ring-and-card puzzle's (its ring's radius, 0.05 m). Every default length of the
+/// planners is a multiple of the scene's L, written as its value here times
+/// lengthScale(L), so that it is exactly the tuned value on the bundled puzzle
+/// (docs/formats.md, "Lengths that scale with the scene").
+inline constexpr double kReferenceMetricLength = 0.05;
+
+/// L / kReferenceMetricLength: how much larger a scene is than the ring-and-card
+/// puzzle (exactly 1 there; 1000 for that puzzle written in millimetres).
+inline double lengthScale(double metric_length) { return metric_length / kReferenceMetricLength; }
+
 enum class Role { kFixed, kObstacle, kMovable };
 /// "fixed", "obstacle", "movable" (the scene file's words, docs/formats.md).
 const char* toString(Role r);
@@ -62,6 +73,8 @@ struct ProblemSet {
   /// @throws InputError naming the problems file when `name` is unknown.
   const Problem& get(const std::string& name) const;
   std::size_t indexOf(const std::string& name) const;
+  /// Every problem's name, in file order.
+  std::vector<std::string> names() const;
 };
 
 /// A puzzle directory: scene.yaml and problems.yaml (and, in later layers,
@@ -81,6 +94,11 @@ Puzzle loadPuzzle(const std::filesystem::path& dir);
 /// Throws InputError naming the problems file and the field when the problem's
 /// start or goal is invalid (in collision, outside the workspace).
 void validateProblem(const Puzzle& puzzle, const Problem& problem);
+
+/// `mesh` moved so that the mean of its vertices is the origin: what scene.yaml's
+/// `recenter: centroid` does to a mesh shape, as OMPL.app does to its robot mesh
+/// (the mean over the vertices as read, identical vertices joined).
+geometry::Mesh recenteredAtCentroid(geometry::Mesh mesh);
 
 /// The bundled ring-and-card puzzle's directory (data/puzzles/ring_card).
 std::filesystem::path bundledPuzzleDir();
