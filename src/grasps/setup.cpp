@@ -4,6 +4,7 @@
 
 #include "regrip/core/error.hpp"
 #include "regrip/io/yaml_reader.hpp"
+#include "regrip/robot/ros_packages.hpp"
 
 namespace regrip::grasps {
 
@@ -19,8 +20,66 @@ fs::path bundledRobotsDir() {
   return fs::path(REGRIP_DATA_DIR) / "robots";
 }
 
+std::vector<fs::path> robotSearchPath(const fs::path& robot_file_dir) {
+  std::vector<fs::path> dirs{robot_file_dir / ".." / ".." / "robots"};
+  if (const char* env = std::getenv("REGRIP_ROBOT_PATH")) {
+    std::string rest = env;
+    for (std::size_t at = 0; at <= rest.size();) {
+      const std::size_t colon = std::min(rest.find(':', at), rest.size());
+      if (colon > at) dirs.emplace_back(rest.substr(at, colon - at));
+      at = colon + 1;
+    }
+  }
+  dirs.push_back(bundledRobotsDir());
+  return dirs;
+}
+
 fs::path puzzleRobotFile(const scene::Puzzle& puzzle, const fs::path& robot_file) {
   return robot_file.empty() ? puzzle.dir / "robot.yaml" : robot_file;
+}
+
+namespace {
+
+std::string joined(const std::vector<fs::path>& dirs) {
+  std::string s;
+  for (const auto& d : dirs) s += (s.empty() ? "" : ", ") + d.string();
+  return s;
+}
+
+/// The robot directory <dir>/<name>/ holding <name>.urdf, from the first entry of
+/// the search path that has one.
+fs::path findRobotDir(const Reader& robot_field, const std::string& name, const fs::path& robot_file_dir) {
+  const auto dirs = robotSearchPath(robot_file_dir);
+  for (const auto& d : dirs)
+    if (fs::is_regular_file(d / name / (name + ".urdf"))) return d / name;
+  robot_field.fail("robot '" + name + "' not found: no " + name + "/" + name + ".urdf in [" + joined(dirs) +
+                   "] (the robot file's ../../robots, REGRIP_ROBOT_PATH, the bundled robots; or give urdf: as a "
+                   "path or package://)");
+}
+
+}  // namespace
+
+fs::path resolveRobotFileField(const Reader& field, const fs::path& robot_file_dir,
+                               const std::vector<fs::path>& package_path) {
+  const std::string value = field.string();
+  const std::string prefix = "package://";
+  if (value.rfind(prefix, 0) != 0) return robot_file_dir / value;
+  const std::string rest = value.substr(prefix.size());
+  const auto slash = rest.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == rest.size())
+    field.fail("malformed package URI '" + value + "' (package://<package>/<path in it>)");
+  const std::string pkg = rest.substr(0, slash);
+  std::vector<fs::path> roots = package_path;
+  const auto env = robot::packagePathFromEnvironment();
+  roots.insert(roots.end(), env.begin(), env.end());
+  const auto dir = robot::findPackage(pkg, roots);
+  if (!dir)
+    field.fail("package '" + pkg + "' (by package.xml <name> or folder name) not found in [" + joined(roots) +
+               "] (the robot file's package_path, ROS_PACKAGE_PATH, AMENT_PREFIX_PATH/share)");
+  const fs::path file = *dir / rest.substr(slash + 1);
+  if (!fs::exists(file))
+    field.fail("package '" + pkg + "' is " + dir->string() + ", which has no " + rest.substr(slash + 1));
+  return file;
 }
 
 PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_file) {
@@ -35,17 +94,21 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_f
   if (!puzzle.scene.robot.empty() && puzzle.scene.robot != name)
     top["robot"].fail("names robot '" + name + "' but " + puzzle.scene.file.string() + " is for robot '" +
                       puzzle.scene.robot + "'");
-  // Paths are relative to the robot file's directory (the puzzle's for robot.yaml);
-  // without them the bundled robot directory data/robots/<robot>/ holds <robot>.urdf
-  // and groups.yaml.
+  // urdf: and groups: are paths relative to the robot file's directory or
+  // package:// URIs; without urdf: the robot is <name>/ on the robot search path
+  // (docs/robot.md, "Finding the robot"), its groups file beside its URDF.
   const fs::path dir = pr.file.parent_path();
-  const fs::path urdf = top.has("urdf") ? dir / top["urdf"].string() : bundledRobotsDir() / name / (name + ".urdf");
-  const fs::path groups = top.has("groups") ? dir / top["groups"].string() : bundledRobotsDir() / name / "groups.yaml";
   robot::LoadOptions opts;
   if (top.has("package_path")) {
     const Reader pp = top["package_path"];
     for (std::size_t i = 0; i < pp.size(); ++i) opts.package_path.push_back(dir / pp[i].string());
   }
+  const fs::path robot_dir = top.has("urdf") ? fs::path() : findRobotDir(top["robot"], name, dir);
+  const fs::path urdf =
+      top.has("urdf") ? resolveRobotFileField(top["urdf"], dir, opts.package_path) : robot_dir / (name + ".urdf");
+  const fs::path groups = top.has("groups") ? resolveRobotFileField(top["groups"], dir, opts.package_path)
+                          : top.has("urdf") ? urdf.parent_path() / "groups.yaml"
+                                            : robot_dir / "groups.yaml";
   pr.model = robot::RobotModel::load(urdf, groups, opts);
   if (pr.model->name() != name)
     top["robot"].fail("names robot '" + name + "' but " + urdf.string() + " is robot '" + pr.model->name() + "'");

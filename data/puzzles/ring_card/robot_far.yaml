@@ -19,7 +19,7 @@
 # `dhook` no longer solves (2-4 grasps per arm feasible at its start).
 format: regrip-robot/1
 robot: pr2_arms
-urdf: ../../robots/pr2_arms/pr2_arms.urdf
-groups: ../../robots/pr2_arms/groups.yaml
+# No urdf: the robot is found by name on the robot search path (docs/robot.md,
+# "Finding the robot"), so a copy of this directory elsewhere still finds it.
 # The root link 0.75 m in front of the card and 0.69 m below its centre, facing -y.
 base_pose: {p: [0.0, 0.75, -0.69], rpy: [0.0, 0.0, -1.5707963267948966]}

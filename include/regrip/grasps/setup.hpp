@@ -4,8 +4,10 @@
 // the grasp set of the movable object (formats in docs/robot.md).
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "regrip/grasps/grasp_set.hpp"
+#include "regrip/io/yaml_reader.hpp"
 #include "regrip/robot/model.hpp"
 #include "regrip/scene/scene.hpp"
 
@@ -21,7 +23,8 @@ struct PuzzleRobot {
 /// Reads the robot file (empty: <puzzle dir>/robot.yaml, the puzzle's own
 /// placement), the robot it names and <puzzle dir>/grasps.yaml, and checks them
 /// against each other and against the scene (robot name, object). Paths in the
-/// robot file are relative to its own directory. Another robot file places the
+/// robot file are relative to its own directory or package:// URIs; without
+/// `urdf:` the robot is found by name on robotSearchPath. Another robot file places the
 /// same or another robot elsewhere (data/puzzles/ring_card/robot_far.yaml;
 /// docs/robot.md, "Placements").
 /// @throws InputError naming the file and the field (a missing file too).
@@ -35,7 +38,24 @@ std::filesystem::path puzzleRobotFile(const scene::Puzzle& puzzle, const std::fi
 /// @throws InputError naming the file and the field.
 void useGraspSet(PuzzleRobot& robot, const scene::Puzzle& puzzle, const std::filesystem::path& file);
 
-/// The bundled robots' directory (data/robots).
+/// The bundled robots' directory: $REGRIP_DATA_DIR/robots, else the data/robots
+/// directory compiled in (REGRIP_DATA_DIR, the source tree's or the installed one).
 std::filesystem::path bundledRobotsDir();
+
+/// Where a robot file without `urdf:` finds robot <name> (the directory
+/// <entry>/<name>/ holding <name>.urdf and groups.yaml), in order: the robot file's
+/// ../../robots (a puzzle in data/puzzles/<p>/ beside data/robots/), every entry of
+/// REGRIP_ROBOT_PATH (':'-separated, empty entries skipped), bundledRobotsDir().
+/// docs/robot.md, "Finding the robot".
+std::vector<std::filesystem::path> robotSearchPath(const std::filesystem::path& robot_file_dir);
+
+/// A file named by a robot file's `urdf:` or `groups:` (`field`): a path relative
+/// to `robot_file_dir`, or package://pkg/rel, the file rel inside ROS package pkg
+/// found by robot::findPackage over `package_path` (robot.yaml's, already made
+/// absolute), then ROS_PACKAGE_PATH and AMENT_PREFIX_PATH/share.
+/// @throws InputError naming the field: a malformed URI, a package not found (the
+/// message lists every root searched), a file missing from the package.
+std::filesystem::path resolveRobotFileField(const io::Reader& field, const std::filesystem::path& robot_file_dir,
+                                            const std::vector<std::filesystem::path>& package_path);
 
 }  // namespace regrip::grasps
