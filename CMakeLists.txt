@@ -38,6 +38,7 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(tinyxml2 REQUIRED)  # SRDF files (robot layer); libtinyxml2-dev
 # Debian's liburdfdom-dev ships a CMake config with imported targets; its
 # pkg-config file is the fallback.
 find_package(urdfdom CONFIG QUIET)
@@ -100,7 +101,7 @@ regrip_layer(scene DEPENDS collision io)
 target_compile_definitions(regrip_scene PRIVATE REGRIP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 regrip_layer(roadmap DEPENDS scene ompl_support PRIVATE_LIBS SQLite::SQLite3)
 regrip_layer(object_planning DEPENDS roadmap)
-regrip_layer(robot DEPENDS collision io PRIVATE_LIBS ${REGRIP_URDFDOM_LIBS})
+regrip_layer(robot DEPENDS collision io PRIVATE_LIBS ${REGRIP_URDFDOM_LIBS} tinyxml2::tinyxml2)
 regrip_layer(grasps DEPENDS robot roadmap PRIVATE_LIBS TBB::tbb)
 target_compile_definitions(regrip_grasps PRIVATE REGRIP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 regrip_layer(plan DEPENDS robot collision PUBLIC_LIBS nlohmann_json::nlohmann_json)

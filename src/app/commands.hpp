@@ -28,6 +28,7 @@ void addPlanCommands(CLI::App& app);          // cmd_plan.cpp: plan object
 void addPlanValidateCommand(CLI::App& plan);  // cmd_plan_validate.cpp: plan validate
 void addRobotCommands(CLI::App& app);         // cmd_robot.cpp: grasps check, zones build | info
 void addRobotBenchCommands(CLI::App& bench);  // cmd_robot.cpp: bench ik (and other robot kernels)
+void addRobotSetupCommand(CLI::App& app);     // cmd_robot_setup.cpp: robot setup (an SRDF)
 void addViewCommands(CLI::App& app);          // cmd_view.cpp: view
 void addSolveCommands(CLI::App& app);         // cmd_solve.cpp: solve (paper III-D)
 void addSolveBenchCommands(CLI::App& bench);  // cmd_bench_solve.cpp: bench solve (paper Table I)

@@ -36,6 +36,8 @@ std::string zoneInputsHash(const PuzzleRobot& robot, const FeasibilityParams& f,
   addFile(h, model.urdfFile());
   for (const auto& m : model.meshFiles()) addFile(h, m);
   addFile(h, model.groupsFile());
+  // The SRDF (its arms and allowed pairs); absent before SRDF support, so stores without one keep their hash.
+  if (!model.srdfFile().empty()) addFile(h, model.srdfFile());
   // The pose as loaded (robot.yaml's text covers it too; a pose given otherwise is covered here).
   for (double v : {robot.X_WR.p.x(), robot.X_WR.p.y(), robot.X_WR.p.z(), robot.X_WR.q.w(), robot.X_WR.q.x(),
                    robot.X_WR.q.y(), robot.X_WR.q.z()})

@@ -1,6 +1,6 @@
 // Loading a RobotModel: URDF through urdfdom, the groups file through the
-// io layer's strict YAML reader, and the derivation of the allowed-collision list
-// (docs/robot.md, "Allowed collisions").
+// io layer's strict YAML reader, the SRDF (srdf.hpp), held joints, and the
+// allowed-collision list (docs/robot.md, "SRDF", "Held joints", "Allowed collisions").
 #include "regrip/robot/model.hpp"
 
 #include <console_bridge/console.h>
@@ -8,6 +8,7 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -23,8 +24,10 @@
 #include "regrip/geometry/mesh_io.hpp"
 #include "regrip/geometry/shapes.hpp"
 #include "regrip/io/yaml_reader.hpp"
+#include "regrip/robot/allowed_collisions.hpp"
 #include "regrip/robot/collision.hpp"
 #include "regrip/robot/ros_packages.hpp"
+#include "regrip/robot/srdf.hpp"
 #include "regrip/robot/workspace.hpp"
 
 namespace regrip::robot {
@@ -79,11 +82,31 @@ class ModelBuilder {
 
   std::shared_ptr<const RobotModel> build(const fs::path& groups) {
     parseUrdf();
+    std::optional<Reader> top;
     if (!groups.empty()) {
       m_->groups_file_ = groups;
-      readGroups(groups);
+      top = Reader::loadFile(groups.string());
+      top->onlyKeys({"format", "robot", "arms", "held_joints", "allowed_collisions"});
+      const std::string f = (*top)["format"].string();
+      if (f != kGroupsFormat)
+        (*top)["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGroupsFormat + "')");
+      if (top->has("robot") && (*top)["robot"].string() != m_->name_)
+        (*top)["robot"].fail("names robot '" + (*top)["robot"].string() + "' but the URDF is robot '" + m_->name_ +
+                             "'");
     }
-    deriveAllowedCollisions();
+    if (!options_.srdf.empty()) {
+      srdf_ = readSrdf(options_.srdf);
+      m_->srdf_file_ = options_.srdf;
+      if (srdf_->robot != m_->name_)
+        throw InputError(options_.srdf.string(), "robot",
+                         "names robot '" + srdf_->robot + "' but the URDF is robot '" + m_->name_ + "'");
+    }
+    if (top && top->has("held_joints")) holdJoints((*top)["held_joints"]);
+    assignVariables();
+    readArms(top ? &*top : nullptr);
+    if (top && top->has("allowed_collisions")) readExplicitAllowed((*top)["allowed_collisions"]);
+    buildAllowedCollisions();
+    if (options_.check_home) checkHome();
     return std::move(m_);
   }
 
@@ -109,11 +132,26 @@ class ModelBuilder {
     console_bridge::useOutputHandler(previous);
     if (!model) fail("robot", "not a valid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
     m_->name_ = model->getName();
+    if (options_.soft_limits) readSoftLimits(ss.str());
     // Depth-first from the root: every parent link comes before its children, so
     // one pass over joints in index order is forward kinematics.
     addLink(model->getRoot());
-    resolveMimics(*model);
     for (std::size_t j = 0; j < m_->joints_.size(); ++j) m_->joint_order_.push_back(int(j));
+  }
+
+  // urdfdom fills an absent soft_lower_limit / soft_upper_limit with 0, which would
+  // read as a bound; the attributes actually present are read from the XML here.
+  void readSoftLimits(const std::string& text) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(text.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return;  // urdfdom accepted it
+    for (const auto* j = doc.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const auto* sc = j->FirstChildElement("safety_controller");
+      if (!sc || !j->Attribute("name")) continue;
+      SoftLimits& sl = soft_[j->Attribute("name")];
+      double v = 0;
+      if (sc->QueryDoubleAttribute("soft_lower_limit", &v) == tinyxml2::XML_SUCCESS) sl.lower = v;
+      if (sc->QueryDoubleAttribute("soft_upper_limit", &v) == tinyxml2::XML_SUCCESS) sl.upper = v;
+    }
   }
 
   int addLink(const urdf::LinkConstSharedPtr& ul) {
@@ -182,6 +220,13 @@ class ModelBuilder {
       j.upper = uj.limits->upper;
       if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper)
         fail(field + ".limit", "lower must be <= upper, both finite");
+      // Soft limits narrow the range (never widen it), as MoveIt and TRAC-IK use them.
+      if (const auto it = soft_.find(uj.name); it != soft_.end()) {
+        if (it->second.lower) j.lower = std::max(j.lower, *it->second.lower);
+        if (it->second.upper) j.upper = std::min(j.upper, *it->second.upper);
+        if (!(j.lower <= j.upper))
+          fail(field + ".safety_controller", "the soft limits leave no range within the <limit>");
+      }
     }
     if (j.type != JointType::kFixed && uj.limits) {
       j.velocity = uj.limits->velocity;
@@ -196,13 +241,58 @@ class ModelBuilder {
     return j;
   }
 
-  void resolveMimics(const urdf::ModelInterface&) {
+  // Held joints (groups file `held_joints: {joint: value}`) become fixed joints
+  // with their motion folded into X_PJ, so they are at their value for everything
+  // (FK, collision, plans) and an arm may start above them. A mimic of a held joint
+  // is held at the value it follows.
+  void holdJoints(const Reader& held) {
+    held.expectMap();
+    for (auto it = held.node().begin(); it != held.node().end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      const Reader r = held[name];
+      const int j = m_->jointIndex(name);
+      if (j < 0) r.fail("no joint '" + name + "' in " + file_);
+      const Joint& J = m_->joints_[j];
+      if (J.type == JointType::kFixed) r.fail("joint '" + name + "' is fixed already");
+      if (mimic_names_.count(std::size_t(j))) r.fail("joint '" + name + "' is a mimic joint: hold its leader");
+      const double v = r.number();
+      if (v < J.lower || v > J.upper)
+        r.fail("value " + std::to_string(v) + " is outside the limits [" + std::to_string(J.lower) + ", " +
+               std::to_string(J.upper) + "]");
+      hold(j, v);
+    }
+    for (const auto& [ji, leader] : mimic_names_) {
+      const int li = m_->jointIndex(leader);
+      if (li >= 0 && m_->joints_[li].held) {
+        const Joint& J = m_->joints_[ji];
+        hold(int(ji), J.mimic_multiplier * m_->joints_[li].held_value + J.mimic_offset);
+      }
+    }
+  }
+
+  void hold(int j, double v) {
+    Joint& J = m_->joints_[j];
+    Frame X(J.X_PJ);
+    if (J.type == JointType::kPrismatic)
+      X.p += X.R * (J.axis * v);
+    else
+      X.R = X.R * Eigen::AngleAxisd(v, J.axis).toRotationMatrix();
+    J.X_PJ = X.configuration();
+    J.held = true;
+    J.held_value = v;
+    J.held_type = J.type;
+    J.type = JointType::kFixed;
+    J.lower = J.upper = v;
+  }
+
+  void assignVariables() {
     for (std::size_t j = 0; j < m_->joints_.size(); ++j)
       if (m_->joints_[j].type != JointType::kFixed && !mimic_names_.count(j)) {
         m_->joints_[j].variable = int(m_->variable_joints_.size());
         m_->variable_joints_.push_back(int(j));
       }
     for (const auto& [ji, leader] : mimic_names_) {
+      if (m_->joints_[ji].held) continue;
       const int li = m_->jointIndex(leader);
       const std::string field = "joint '" + m_->joints_[ji].name + "'.mimic";
       if (li < 0) fail(field, "mimics unknown joint '" + leader + "'");
@@ -333,30 +423,122 @@ class ModelBuilder {
     link.sphere_radius = r * (1 + 1e-9) + 1e-9;
   }
 
-  // ---- groups file --------------------------------------------------------------
+  // ---- arms: groups file and SRDF ----------------------------------------------------
 
-  void readGroups(const fs::path& groups) {
-    const Reader top = Reader::loadFile(groups.string());
-    top.onlyKeys({"format", "robot", "arms", "allowed_collisions"});
-    const std::string f = top["format"].string();
-    if (f != kGroupsFormat)
-      top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGroupsFormat + "')");
-    if (top.has("robot") && top["robot"].string() != m_->name_)
-      top["robot"].fail("names robot '" + top["robot"].string() + "' but the URDF is robot '" + m_->name_ + "'");
-    const Reader arms = top["arms"];
-    if (arms.size() == 0) arms.fail("at least one arm is needed");
-    for (std::size_t i = 0; i < arms.size(); ++i) readArm(arms[i]);
-    if (top.has("allowed_collisions")) {
-      const Reader acl = top["allowed_collisions"];
-      for (std::size_t i = 0; i < acl.size(); ++i) {
-        const Reader e = acl[i];
-        e.onlyKeys({"links", "reason"});
-        const Reader ls = e["links"];
-        if (ls.size() != 2) ls.fail("expected two link names");
-        const int a = linkOf(ls[0]), b = linkOf(ls[1]);
-        if (a == b) ls.fail("the two links must differ");
-        explicit_allowed_.push_back({std::min(a, b), std::max(a, b), e.stringOr("reason", "groups file")});
+  [[noreturn]] void failSrdf(const std::string& field, const std::string& what) const {
+    throw InputError(options_.srdf.string(), field, what);
+  }
+
+  // Fails at `key` of the groups file's entry when it has one (else at the entry),
+  // or at the SRDF group when the arm has no entry there.
+  [[noreturn]] void failArm(const Reader* r, const std::string& srdf_group, const std::string& key,
+                            const std::string& what) const {
+    if (r && r->has(key)) (*r)[key].fail(what);
+    if (r) r->fail(key + ": " + what);
+    failSrdf("group '" + srdf_group + "'", what);
+  }
+
+  // An SRDF arm: a group of one chain. Without a groups-file entry naming it, it
+  // must also carry an end effector (parent_group = the group, or no parent_group
+  // and parent_link = the chain's tip), so that a torso or head chain is no arm.
+  struct SrdfArm {
+    const SrdfGroup* group = nullptr;
+    const SrdfEndEffector* end_effector = nullptr;
+  };
+
+  std::optional<SrdfArm> srdfArm(const std::string& name) const {
+    if (!srdf_) return std::nullopt;
+    const SrdfGroup* g = srdf_->group(name);
+    if (!g || g->chains.size() != 1) return std::nullopt;
+    SrdfArm out{g, nullptr};
+    for (const auto& e : srdf_->end_effectors)
+      if (e.parent_group == name || (e.parent_group.empty() && e.parent_link == g->chains[0].second))
+        out.end_effector = &e;
+    return out;
+  }
+
+  // Arms in the groups file's order, then the SRDF's arms it does not name, in SRDF order.
+  void readArms(const Reader* top) {
+    if (top && (top->has("arms") || !srdf_)) {
+      const Reader arms = (*top)["arms"];
+      if (arms.size() == 0 && !srdf_) arms.fail("at least one arm is needed");
+      for (std::size_t i = 0; i < arms.size(); ++i) {
+        const Reader entry = arms[i];
+        readArm(&entry);
       }
+    }
+    if (srdf_)
+      for (const auto& g : srdf_->groups) {
+        if (m_->armIndex(g.name) >= 0) continue;
+        const auto sa = srdfArm(g.name);
+        if (sa && sa->end_effector) addArm(nullptr, g.name, &*sa);
+      }
+  }
+
+  void readArm(const Reader* r) {
+    r->onlyKeys({"name", "base_link", "tip_link", "gripper", "home"});
+    const std::string name = (*r)["name"].string();
+    if (m_->armIndex(name) >= 0) (*r)["name"].fail("duplicate arm name '" + name + "'");
+    const auto sa = srdfArm(name);
+    if (!sa && srdf_ && !r->has("base_link"))
+      r->fail("base_link: missing, and the SRDF has no chain group '" + name + "'");
+    addArm(r, name, sa ? &*sa : nullptr);
+  }
+
+  // One arm from its groups-file entry `r` (may be null) and its SRDF group `sa`
+  // (may be null): the SRDF gives the chain, the entry may move the tip down to the
+  // tool frame (fixed joints only below the SRDF's tip), and adds gripper and home.
+  void addArm(const Reader* r, const std::string& name, const SrdfArm* sa) {
+    Arm arm;
+    arm.name = name;
+    const std::string srdf_group = sa ? sa->group->name : "";
+    auto srdfLink = [&](const std::string& link, const char* what) {
+      const int l = m_->linkIndex(link);
+      if (l < 0)
+        failSrdf("group '" + srdf_group + "'.chain", std::string(what) + ": no link '" + link + "' in " + file_);
+      return l;
+    };
+    if (sa) {
+      arm.srdf_group = srdf_group;
+      if (sa->end_effector) arm.end_effector = sa->end_effector->name;
+      arm.base_link = srdfLink(sa->group->chains[0].first, "base_link");
+      if (r && r->has("base_link") && linkOf((*r)["base_link"]) != arm.base_link)
+        (*r)["base_link"].fail("differs from the SRDF group '" + srdf_group + "', whose chain starts at '" +
+                               sa->group->chains[0].first + "'");
+    } else {
+      arm.base_link = linkOf((*r)["base_link"]);
+    }
+    arm.tip_link = r && r->has("tip_link") ? linkOf((*r)["tip_link"])
+                   : sa                    ? srdfLink(sa->group->chains[0].second, "tip_link")
+                                           : linkOf((*r)["tip_link"]);
+    const std::vector<int> path = chainPath(r, srdf_group, arm);
+    if (sa && r && r->has("tip_link")) {
+      // The SRDF's tip must lie on the path, with only fixed joints below it.
+      const int srdf_tip = srdfLink(sa->group->chains[0].second, "tip_link");
+      bool below = srdf_tip == arm.base_link;
+      for (int j : path) {
+        if (below && m_->joints_[j].type != JointType::kFixed)
+          (*r)["tip_link"].fail("joint '" + m_->joints_[j].name + "' lies between the SRDF group's tip '" +
+                                m_->links_[srdf_tip].name + "' and this tip: the SRDF chain would not be the arm");
+        if (m_->joints_[j].child == srdf_tip) below = true;
+      }
+      if (!below) (*r)["tip_link"].fail("is not at or below the SRDF group's tip '" + m_->links_[srdf_tip].name + "'");
+    }
+    buildChain(r, srdf_group, path, arm);
+    if (r && r->has("gripper")) readGripper((*r)["gripper"], arm);
+    readHome(r, srdf_group, arm);
+    m_->arms_.push_back(std::move(arm));
+  }
+
+  void readExplicitAllowed(const Reader& acl) {
+    for (std::size_t i = 0; i < acl.size(); ++i) {
+      const Reader e = acl[i];
+      e.onlyKeys({"links", "reason"});
+      const Reader ls = e["links"];
+      if (ls.size() != 2) ls.fail("expected two link names");
+      const int a = linkOf(ls[0]), b = linkOf(ls[1]);
+      if (a == b) ls.fail("the two links must differ");
+      explicit_allowed_.push_back({std::min(a, b), std::max(a, b), e.stringOr("reason", "groups file")});
     }
   }
 
@@ -367,52 +549,43 @@ class ModelBuilder {
     return l;
   }
 
-  void readArm(const Reader& r) {
-    r.onlyKeys({"name", "base_link", "tip_link", "gripper", "home"});
-    Arm arm;
-    arm.name = r["name"].string();
-    if (m_->armIndex(arm.name) >= 0) r["name"].fail("duplicate arm name '" + arm.name + "'");
-    arm.base_link = linkOf(r["base_link"]);
-    arm.tip_link = linkOf(r["tip_link"]);
-    const std::vector<int> path = chainPath(r, arm);
-    buildChain(r, path, arm);
-    if (r.has("gripper")) readGripper(r["gripper"], arm);
-    readHome(r, arm);
-    m_->arms_.push_back(std::move(arm));
-  }
-
-  // The joints from base_link down to tip_link, base first; the base must be
-  // rigidly attached to the root, so its pose does not depend on any other joint
+  // The joints from base_link down to tip_link, base first. The base must be
+  // rigidly attached to the root — through fixed joints and held joints (which are
+  // fixed at their value by now) — so its pose does not depend on any variable
   // (IK targets are expressed in it).
-  std::vector<int> chainPath(const Reader& r, const Arm& arm) const {
+  std::vector<int> chainPath(const Reader* r, const std::string& srdf_group, const Arm& arm) const {
     std::vector<int> path;
     int l = arm.tip_link;
     while (l != arm.base_link) {
       const int j = m_->links_[l].parent_joint;
       if (j < 0)
-        r["tip_link"].fail("link '" + m_->links_[arm.tip_link].name + "' is not below base_link '" +
-                           m_->links_[arm.base_link].name + "'");
+        failArm(r, srdf_group, "tip_link",
+                "link '" + m_->links_[arm.tip_link].name + "' is not below base_link '" +
+                    m_->links_[arm.base_link].name + "'");
       path.push_back(j);
       l = m_->joints_[j].parent;
     }
     std::reverse(path.begin(), path.end());
     for (int b = arm.base_link; m_->links_[b].parent_joint >= 0; b = m_->joints_[m_->links_[b].parent_joint].parent)
       if (m_->joints_[m_->links_[b].parent_joint].type != JointType::kFixed)
-        r["base_link"].fail("must be rigidly attached to the root link (joint '" +
-                            m_->joints_[m_->links_[b].parent_joint].name + "' moves it)");
+        failArm(r, srdf_group, "base_link",
+                "must be attached to the root link through fixed or held joints only (joint '" +
+                    m_->joints_[m_->links_[b].parent_joint].name +
+                    "' moves it; hold it at a value with the groups file's held_joints)");
     return path;
   }
 
   // The kinematic chain of the path's actuated joints (fixed joints folded into
   // the next one's X_prev), the arm's variables and the links its joints move.
-  void buildChain(const Reader& r, const std::vector<int>& path, Arm& arm) const {
+  void buildChain(const Reader* r, const std::string& srdf_group, const std::vector<int>& path, Arm& arm) const {
     std::vector<ChainJoint> chain;
     Frame pending;  // fixed transforms since the last actuated joint
     for (int j : path) {
       const Joint& J = m_->joints_[j];
       pending = pending * Frame(J.X_PJ);
       if (J.type == JointType::kFixed) continue;
-      if (J.mimic >= 0) r["tip_link"].fail("the chain contains mimic joint '" + J.name + "' (unsupported)");
+      if (J.mimic >= 0)
+        failArm(r, srdf_group, "tip_link", "the chain contains mimic joint '" + J.name + "' (unsupported)");
       ChainJoint c;
       c.name = J.name;
       c.type = J.type == JointType::kPrismatic ? ChainJointType::kPrismatic : ChainJointType::kRevolute;
@@ -425,10 +598,11 @@ class ModelBuilder {
       arm.variables.push_back(J.variable);
       pending = Frame();
     }
-    if (chain.empty()) r["tip_link"].fail("no actuated joint between base_link and tip_link");
+    if (chain.empty()) failArm(r, srdf_group, "tip_link", "no actuated joint between base_link and tip_link");
     if (int(chain.size()) > kMaxArmDof)
-      r["tip_link"].fail("the chain has " + std::to_string(chain.size()) + " actuated joints; at most " +
-                         std::to_string(kMaxArmDof) + " are supported");
+      failArm(r, srdf_group, "tip_link",
+              "the chain has " + std::to_string(chain.size()) + " actuated joints; at most " +
+                  std::to_string(kMaxArmDof) + " are supported");
     arm.chain = KinematicChain(std::move(chain), pending);
     // Links moved by the chain: the subtree below its first actuated joint.
     const auto first =
@@ -453,16 +627,30 @@ class ModelBuilder {
     }
   }
 
-  static void readHome(const Reader& r, Arm& arm) {
-    if (!r.has("home")) {
-      arm.home = arm.chain.middle();
+  // The groups file's `home`, else the SRDF's group_state "home" of the arm's
+  // group, else mid-range.
+  void readHome(const Reader* r, const std::string& srdf_group, Arm& arm) const {
+    if (r && r->has("home")) {
+      const Reader h = (*r)["home"];
+      if (int(h.size()) != arm.chain.dof())
+        h.fail("expected " + std::to_string(arm.chain.dof()) + " joint values (the chain's joints, base to tip)");
+      for (int i = 0; i < arm.chain.dof(); ++i) arm.home[i] = h[std::size_t(i)].number();
+      if (!arm.chain.withinLimits(arm.home)) h.fail("outside the joint limits");
       return;
     }
-    const Reader h = r["home"];
-    if (int(h.size()) != arm.chain.dof())
-      h.fail("expected " + std::to_string(arm.chain.dof()) + " joint values (the chain's joints, base to tip)");
-    for (int i = 0; i < arm.chain.dof(); ++i) arm.home[i] = h[std::size_t(i)].number();
-    if (!arm.chain.withinLimits(arm.home)) h.fail("outside the joint limits");
+    arm.home = arm.chain.middle();
+    if (!srdf_ || srdf_group.empty()) return;
+    for (const auto& gs : srdf_->group_states) {
+      if (gs.group != srdf_group || gs.name != "home") continue;
+      const std::string field = "group_state 'home' of group '" + srdf_group + "'";
+      for (int i = 0; i < arm.chain.dof(); ++i) {
+        const std::string& jn = arm.chain.joint(i).name;
+        const auto it = std::find_if(gs.joints.begin(), gs.joints.end(), [&](const auto& p) { return p.first == jn; });
+        if (it == gs.joints.end()) failSrdf(field, "no value for chain joint '" + jn + "'");
+        arm.home[i] = it->second;
+      }
+      if (!arm.chain.withinLimits(arm.home)) failSrdf(field, "outside the joint limits");
+    }
   }
 
   void collectSubtree(int link, std::vector<int>& out) const {
@@ -473,60 +661,50 @@ class ModelBuilder {
 
   // ---- allowed collisions (docs/robot.md) ------------------------------------------
 
-  void deriveAllowedCollisions() {
-    const int n = int(m_->links_.size());
-    // Rigid groups: links joined by fixed joints (or by nothing that moves) never
-    // move relative to each other; whatever they overlap by is by design.
-    std::vector<int> group(n);
-    std::iota(group.begin(), group.end(), 0);
-    std::function<int(int)> find = [&](int x) { return group[x] == x ? x : group[x] = find(group[x]); };
-    for (const auto& j : m_->joints_)
-      if (j.type == JointType::kFixed) group[find(j.child)] = find(j.parent);
+  // With an SRDF its disable_collisions are the list (as in MoveIt); without one
+  // the list is derived (allowed_collisions.hpp). The groups file's pairs are added
+  // either way, first, so their reasons are kept.
+  void buildAllowedCollisions() {
     auto allow = [&](int a, int b, const std::string& reason) {
       if (a == b) return;
       const auto key = std::make_pair(std::min(a, b), std::max(a, b));
       if (m_->allowed_set_.insert(key).second) m_->allowed_.push_back({key.first, key.second, reason});
     };
-    std::vector<int> geo;
-    for (int l = 0; l < n; ++l)
-      if (m_->links_[l].hasCollision()) geo.push_back(l);
-    for (int a : geo)
-      for (int b : geo)
-        if (a < b && find(a) == find(b)) allow(a, b, "rigid");
-    // Adjacent: the rigid groups on the two sides of one moving joint touch at the
-    // joint by construction.
-    for (const auto& j : m_->joints_)
-      if (j.type != JointType::kFixed)
-        for (int a : geo)
-          for (int b : geo)
-            if (find(a) == find(j.parent) && find(b) == find(j.child)) allow(a, b, "adjacent");
     for (const auto& e : explicit_allowed_) allow(e.a, e.b, e.reason);
-    // Always colliding: pairs that overlap in every one of acl_samples random joint
-    // vectors (seeded, so the list is the same on every run) are structural
-    // overlaps, as in MoveIt's setup assistant. Pairs that never collided in the
-    // samples are still checked: sampling cannot prove they never will.
-    std::vector<std::pair<int, int>> candidates;
-    for (int a : geo)
-      for (int b : geo)
-        if (a < b && !m_->allowed_set_.count({a, b})) candidates.push_back({a, b});
-    if (options_.acl_samples > 0 && !candidates.empty()) {
-      std::vector<int> hits(candidates.size(), 0);
-      Rng rng(options_.acl_seed);
-      Workspace ws(*m_);
-      for (int s = 0; s < options_.acl_samples; ++s) {
-        for (int v = 0; v < m_->variableCount(); ++v) {
-          const Joint& J = m_->variableJoint(v);
-          ws.q[v] = J.type == JointType::kContinuous ? rng.uniform(-M_PI, M_PI) : rng.uniform(J.lower, J.upper);
-        }
-        updateKinematics(*m_, Configuration::identity(), ws);
-        for (std::size_t c = 0; c < candidates.size(); ++c)
-          if (hits[c] == s && linksCollide(*m_, ws, candidates[c].first, candidates[c].second)) ++hits[c];
+    if (srdf_) {
+      for (std::size_t i = 0; i < srdf_->disabled_collisions.size(); ++i) {
+        const auto& d = srdf_->disabled_collisions[i];
+        const std::string field = "disable_collisions[" + std::to_string(i) + "]";
+        const int a = m_->linkIndex(d.link1), b = m_->linkIndex(d.link2);
+        if (a < 0) failSrdf(field + ".link1", "no link '" + d.link1 + "' in " + file_);
+        if (b < 0) failSrdf(field + ".link2", "no link '" + d.link2 + "' in " + file_);
+        allow(a, b, d.reason.empty() ? "SRDF" : d.reason);
       }
-      for (std::size_t c = 0; c < candidates.size(); ++c)
-        if (hits[c] == options_.acl_samples) allow(candidates[c].first, candidates[c].second, "always");
+    } else {
+      for (const auto& e : deriveAllowedCollisions(*m_, options_.acl)) allow(e.a, e.b, e.reason);
     }
-    for (const auto& [a, b] : candidates)
-      if (!m_->allowed_set_.count({a, b})) m_->self_pairs_.push_back({a, b});
+    const int n = int(m_->links_.size());
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b)
+        if (m_->links_[a].hasCollision() && m_->links_[b].hasCollision() && !m_->allowed_set_.count({a, b}))
+          m_->self_pairs_.push_back({a, b});
+  }
+
+  // Every pair colliding at home in one error, so a robot is fixed in one round.
+  void checkHome() const {
+    const auto hits = selfCollisionsAt(*m_, m_->defaultVariables());
+    if (hits.empty()) return;
+    std::string list;
+    for (const auto& [a, b] : hits)
+      list += (list.empty() ? "" : ", ") + m_->links_[a].name + " / " + m_->links_[b].name;
+    const std::string where = !m_->srdf_file_.empty()     ? m_->srdf_file_.string()
+                              : !m_->groups_file_.empty() ? m_->groups_file_.string()
+                                                          : file_;
+    throw InputError(where, "home",
+                     std::to_string(hits.size()) + " link pair" + (hits.size() == 1 ? "" : "s") +
+                         " collide at the home configuration: " + list +
+                         ". Allow them (the groups file's allowed_collisions, the SRDF's disable_collisions, "
+                         "or an SRDF from `regrip robot setup`) or change the home");
   }
 
   std::string file_;
@@ -534,6 +712,11 @@ class ModelBuilder {
   std::unique_ptr<RobotModel> m_;
   std::map<std::size_t, std::string> mimic_names_;
   std::vector<AllowedCollision> explicit_allowed_;
+  struct SoftLimits {
+    std::optional<double> lower, upper;
+  };
+  std::map<std::string, SoftLimits> soft_;  ///< <safety_controller> attributes present, by joint
+  std::optional<Srdf> srdf_;
 };
 
 std::shared_ptr<const RobotModel> RobotModel::load(const fs::path& urdf, const fs::path& groups,

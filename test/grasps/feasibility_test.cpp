@@ -250,7 +250,8 @@ class TestArm : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::filesystem::path pkg = std::filesystem::path(REGRIP_TEST_DATA) / "robot" / "ros_pkg";
-    const robot::LoadOptions opts{.package_path = {pkg}};
+    robot::LoadOptions opts;
+    opts.package_path = {pkg};
     model_ = robot::RobotModel::load(pkg / "test_arm_description" / "urdf" / "test_arm.urdf",
                                      pkg / "test_arm_description" / "config" / "groups.yaml", opts);
     // No scene: the held object, a 1 cm cube at the tool frame (clear of link6,

@@ -153,8 +153,9 @@ TEST(ZoneStoreMeshes, TheInputsHashCoversTheUrdfsMeshFiles) {
   const fs::path pkg = dir / "ros_pkg" / "test_arm_description";
   PuzzleRobot pr;
   pr.file = pkg / "config" / "groups.yaml";
-  pr.model = robot::RobotModel::load(pkg / "urdf" / "test_arm.urdf", pkg / "config" / "groups.yaml",
-                                     {.package_path = {dir / "ros_pkg"}});
+  robot::LoadOptions opts;
+  opts.package_path = {dir / "ros_pkg"};
+  pr.model = robot::RobotModel::load(pkg / "urdf" / "test_arm.urdf", pkg / "config" / "groups.yaml", opts);
   ASSERT_FALSE(pr.model->meshFiles().empty());
   for (const auto& m : pr.model->meshFiles()) EXPECT_TRUE(fs::exists(m)) << m;
   EXPECT_EQ(pr.model->groupsFile(), pkg / "config" / "groups.yaml");

@@ -118,8 +118,9 @@ TEST(Ik, TrackingReportsAJumpBeyondTheBound) {
 // reaches a pose that needs it beyond: a path of tool poses that drives j1 through
 // its limit must be reported stopped exactly there.
 TEST(Ik, TrackingThroughAJointLimitStopsAtTheLimit) {
-  const auto model = RobotModel::load(test::testArmUrdf(), test::testArmGroups(),
-                                      {.package_path = {test::testData() / "robot" / "ros_pkg"}});
+  LoadOptions opts;
+  opts.package_path = {test::testData() / "robot" / "ros_pkg"};
+  const auto model = RobotModel::load(test::testArmUrdf(), test::testArmGroups(), opts);
   const auto& chain = model->arm(0).chain;
   ASSERT_EQ(chain.dof(), 6);
   ArmVector q0 = ArmVector::Zero();

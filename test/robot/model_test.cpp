@@ -82,7 +82,8 @@ TEST(Model, HomeIsFreeAndFoldedArmsCollide) {
 }
 
 TEST(Model, RosStyleUrdfWithPackageMeshesLoads) {
-  const LoadOptions opts{.package_path = {test::testData() / "robot" / "ros_pkg"}};
+  LoadOptions opts;
+  opts.package_path = {test::testData() / "robot" / "ros_pkg"};
   const auto m = RobotModel::load(test::testArmUrdf(), test::testArmGroups(), opts);
   EXPECT_EQ(m->name(), "test_arm");
   const Link& l2 = m->links()[m->linkIndex("link2")];

@@ -27,6 +27,17 @@ struct PuzzleRobot {
 /// @throws InputError naming the file and the field (a missing file too).
 PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
 
+/// What a robot file names, read without a puzzle: the robot's name, its URDF,
+/// groups file and the load options (SRDF `srdf`, `joint_limits: soft|hard`,
+/// `package_path`), paths resolved against the robot file's directory.
+struct RobotFiles {
+  std::string robot;
+  std::filesystem::path urdf, groups;
+  robot::LoadOptions options;
+};
+/// @throws InputError naming the file and the field.
+RobotFiles readRobotFiles(const std::filesystem::path& robot_file);
+
 /// The robot file loadPuzzleRobot reads: `robot_file`, or <puzzle dir>/robot.yaml when empty.
 std::filesystem::path puzzleRobotFile(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
 

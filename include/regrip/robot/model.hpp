@@ -6,7 +6,9 @@
 //
 // The joint vector ("variables") holds one value per actuated URDF joint
 // (revolute, continuous, prismatic) that is not a mimic joint, in URDF order of
-// a depth-first walk from the root.
+// a depth-first walk from the root. Joints held at a value (groups file
+// `held_joints`) are not variables: they are folded into a fixed joint at load.
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -36,13 +38,21 @@ struct Joint {
   int child = -1;                                   ///< child link index
   Configuration X_PJ;                               ///< joint frame in the parent link's frame (URDF origin)
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit, in the joint frame
-  double lower = 0, upper = 0;                      ///< [rad] or [m]; continuous: -inf, +inf
+  /// The bounds every query uses [rad] or [m]; continuous: -inf, +inf. The URDF's
+  /// <limit>, narrowed to its <safety_controller> soft limits when
+  /// LoadOptions::soft_limits (docs/robot.md, "Joint limits").
+  double lower = 0, upper = 0;
   /// Speed limit from URDF <limit velocity=...> [rad/s] or [m/s]; +inf when the joint
   /// has no <limit> element (a continuous joint may omit it) or is fixed.
   double velocity = std::numeric_limits<double>::infinity();
   int variable = -1;                              ///< index in the joint vector; -1 when fixed or mimic
   int mimic = -1;                                 ///< variable this joint mimics, or -1
   double mimic_multiplier = 1, mimic_offset = 0;  ///< value = multiplier * q[mimic] + offset
+  /// Held at held_value (groups file `held_joints`, or a mimic of a held joint): the
+  /// motion is folded into X_PJ and the joint is kFixed; held_type is its URDF type.
+  bool held = false;
+  double held_value = 0;
+  JointType held_type = JointType::kFixed;
 };
 
 /// One URDF <collision> element: a primitive or a mesh, in its link's frame.
@@ -66,10 +76,12 @@ struct Link {
   bool hasCollision() const { return !collision.empty(); }
 };
 
-/// An arm as named in the groups file: the chain from base_link to tip_link (its
-/// tool frame), its parallel-jaw gripper and its home configuration.
+/// An arm as named in the groups file or the SRDF: the chain from base_link to
+/// tip_link (its tool frame), its parallel-jaw gripper and its home configuration.
 struct Arm {
   std::string name;
+  std::string srdf_group;    ///< the SRDF chain group it comes from (empty: the groups file alone)
+  std::string end_effector;  ///< the SRDF end effector on it (empty when none)
   int base_link = -1, tip_link = -1;
   KinematicChain chain;
   std::vector<int> variables;      ///< joint-vector index of each chain joint, base to tip
@@ -83,8 +95,36 @@ struct Arm {
 
 /// Where a link pair is never checked, and why (docs/robot.md).
 struct AllowedCollision {
-  int a, b;            ///< link indices, a < b
-  std::string reason;  ///< "rigid", "adjacent", "always", or the groups file's reason
+  int a, b;  ///< link indices, a < b
+  /// MoveIt's "Adjacent", "Default", "Always", "Never" when derived
+  /// (allowed_collisions.hpp); the SRDF's or the groups file's reason otherwise.
+  std::string reason;
+};
+
+/// The fewest samples accepted for the "Never" pass (MoveIt's setup assistant offers
+/// 1,000 to 100,000 and defaults to 10,000): fewer would disable pairs that merely
+/// were not seen colliding in a handful of configurations.
+constexpr int kMinNeverSamples = 1000;
+
+/// How the allowed-collision list is derived when no SRDF gives it, as MoveIt's
+/// setup assistant does (allowed_collisions.hpp; docs/robot.md, "Allowed collisions").
+struct AclParams {
+  /// Random configurations for "Always": a pair colliding in at least
+  /// always_fraction of them is disabled (MoveIt: 200 and 0.95). 0: no pass.
+  int always_samples = 200;
+  double always_fraction = 0.95;
+  /// Disable the pairs colliding at MoveIt's default configuration (every joint at
+  /// 0, or mid-range when 0 is outside its limits), as MoveIt does ("Default").
+  bool default_state = true;
+  /// Random configurations for "Never": pairs not seen colliding in any of them are
+  /// disabled. 0: no pass (the default when loading); else >= kMinNeverSamples.
+  /// Sampling cannot prove a pair never collides: a "Never" pair colliding in an
+  /// unsampled configuration goes unnoticed (docs/robot.md).
+  int never_samples = 0;
+  std::uint64_t seed = 1;  ///< every sample is drawn from Rng(seed): same seed, same list
+
+  /// @throws InputError(field "samples") for never_samples in (0, kMinNeverSamples).
+  void validate() const;
 };
 
 struct LoadOptions {
@@ -95,17 +135,30 @@ struct LoadOptions {
   std::vector<std::filesystem::path> package_path;
   /// Also search ROS_PACKAGE_PATH and AMENT_PREFIX_PATH/share (after package_path).
   bool use_environment = true;
-  /// Random configurations sampled to find always-colliding link pairs.
-  int acl_samples = 200;
-  std::uint64_t acl_seed = 1;
+  /// An SRDF (robot/srdf.hpp): its chain groups with end effectors are arms, its
+  /// disable_collisions the allowed-collision list (no derivation then); the groups
+  /// file adds grippers, homes, held joints and pairs (docs/robot.md, "SRDF").
+  std::filesystem::path srdf;
+  /// Joint bounds: the URDF <limit> narrowed to its <safety_controller>
+  /// soft_lower_limit / soft_upper_limit where given (as MoveIt and TRAC-IK), or
+  /// the <limit> alone when false (docs/robot.md, "Joint limits").
+  bool soft_limits = true;
+  /// The derivation of the allowed-collision list without an SRDF.
+  AclParams acl = {};
+  /// Refuse a model whose home configuration is in self-collision (every colliding
+  /// pair named in one InputError). `regrip robot setup` turns it off to report them.
+  bool check_home = true;
 };
 
 class RobotModel {
  public:
-  /// Loads the URDF and (unless `groups` is empty) the groups file.
+  /// Loads the URDF, (unless `groups` is empty) the groups file and (unless
+  /// options.srdf is empty) the SRDF.
   /// @throws InputError naming the file and the field for anything malformed:
   /// unparsable XML, a joint type we do not support, a missing mesh, an unknown
-  /// link or joint in the groups file, an arm with more than kMaxArmDof joints.
+  /// link or joint in the groups file or SRDF, an arm with more than kMaxArmDof
+  /// joints, an actuated joint that is not held between the root and an arm's base,
+  /// link pairs colliding at home (all of them, field "home").
   static std::shared_ptr<const RobotModel> load(const std::filesystem::path& urdf,
                                                 const std::filesystem::path& groups = {},
                                                 const LoadOptions& options = {});
@@ -114,6 +167,8 @@ class RobotModel {
   const std::filesystem::path& urdfFile() const { return urdf_file_; }
   /// The groups file it was loaded with (empty when none).
   const std::filesystem::path& groupsFile() const { return groups_file_; }
+  /// The SRDF it was loaded with (empty when none).
+  const std::filesystem::path& srdfFile() const { return srdf_file_; }
   /// Every mesh file the URDF's collision elements name, resolved, in URDF order
   /// (each once): with the URDF and the groups file, all the robot's input files.
   const std::vector<std::filesystem::path>& meshFiles() const { return mesh_files_; }
@@ -127,7 +182,8 @@ class RobotModel {
 
   int variableCount() const { return int(variable_joints_.size()); }
   const Joint& variableJoint(int v) const { return joints_[variable_joints_[v]]; }
-  /// Zero where 0 is within the limits, else the nearer limit; arms at their home.
+  /// Zero where 0 is within the limits, else the nearer limit; arms at their home
+  /// (held joints are not variables: they stay at their value).
   Eigen::VectorXd defaultVariables() const;
 
   const std::vector<Arm>& arms() const { return arms_; }
@@ -147,7 +203,7 @@ class RobotModel {
   friend class ModelBuilder;
 
   std::string name_;
-  std::filesystem::path urdf_file_, groups_file_;
+  std::filesystem::path urdf_file_, groups_file_, srdf_file_;
   std::vector<std::filesystem::path> mesh_files_;
   std::vector<Link> links_;
   std::vector<Joint> joints_;
