@@ -67,6 +67,12 @@ TEST_F(RobotSetupCli, HomeCollisionsExitWithStatus1AndBadInputWith2) {
   EXPECT_NE(r.out.find("samples"), std::string::npos) << r.out;
   r = run("robot setup --samples 0 -o " + (dir_ / "y.srdf").string());
   EXPECT_EQ(r.status, 2) << r.out;
+  // robot.yaml's joint_limits is soft or hard.
+  std::ofstream(dir_ / "robot.yaml") << "format: regrip-robot/1\nrobot: torso_arms\nurdf: " << urdf
+                                     << "\ngroups: g.yaml\njoint_limits: firm\nbase_pose: {p: [0, 0, 0]}\n";
+  r = run("robot setup --robot " + (dir_ / "robot.yaml").string() + " --samples 0 -o " + (dir_ / "z.srdf").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("joint_limits"), std::string::npos) << r.out;
 }
 
 }  // namespace

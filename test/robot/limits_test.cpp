@@ -1,5 +1,6 @@
 // Joint bounds: the URDF <limit>, narrowed by <safety_controller> soft limits by
-// default (LoadOptions::soft_limits; docs/robot.md, "Joint limits").
+// default (LoadOptions::soft_limits; docs/robot.md, "Joint limits"), and the bundled
+// arm's corrected wrist flex limit.
 #include <gtest/gtest.h>
 
 #include "regrip/robot/model.hpp"
@@ -41,6 +42,16 @@ TEST(Limits, HardLimitsWhenAsked) {
   EXPECT_DOUBLE_EQ(joint(*m, "r_elbow_joint").upper, 2.5);
   EXPECT_DOUBLE_EQ(joint(*m, "l_shoulder_joint").lower, -2.0);
   EXPECT_DOUBLE_EQ(m->arm(1).chain.lower()[1], -2.5);
+}
+
+TEST(Limits, TheBundledWristFlexIsThePr2sCorrectedRange) {
+  // pr2_description since 2010: wrist flex [-2.18, 0] rad (was [-2.094, 0], i.e. -120 degrees).
+  const auto m = RobotModel::load(test::pr2Urdf(), test::pr2Groups());
+  for (const char* j : {"l_wrist_flex_joint", "r_wrist_flex_joint"}) {
+    EXPECT_DOUBLE_EQ(joint(*m, j).lower, -2.18) << j;
+    EXPECT_DOUBLE_EQ(joint(*m, j).upper, 0.0) << j;
+  }
+  EXPECT_DOUBLE_EQ(m->arm(0).chain.lower()[5], -2.18);
 }
 
 }  // namespace

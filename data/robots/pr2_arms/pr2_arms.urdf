@@ -103,7 +103,7 @@
     <parent link="l_forearm_link"/><child link="l_wrist_flex_link"/>
     <origin xyz="0.321 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.094395" upper="0.0" effort="10" velocity="5.13"/>
+    <limit lower="-2.18" upper="0.0" effort="10" velocity="5.13"/>
   </joint>
   <link name="l_wrist_roll_link"/>
   <joint name="l_wrist_roll_joint" type="continuous">
@@ -209,7 +209,7 @@
     <parent link="r_forearm_link"/><child link="r_wrist_flex_link"/>
     <origin xyz="0.321 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.094395" upper="0.0" effort="10" velocity="5.13"/>
+    <limit lower="-2.18" upper="0.0" effort="10" velocity="5.13"/>
   </joint>
   <link name="r_wrist_roll_link"/>
   <joint name="r_wrist_roll_joint" type="continuous">
