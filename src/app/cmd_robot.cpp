@@ -332,6 +332,8 @@ void addPackagePathOption(CLI::App& cmd) {
       ->check(CLI::ExistingDirectory);
 }
 
+std::vector<std::filesystem::path> packagePathOption() { return {g_package_path.begin(), g_package_path.end()}; }
+
 CLI::Option* addRobotOption(CLI::App& cmd, std::string& file) {
   addPackagePathOption(cmd);
   return cmd.add_option("--robot", file,
@@ -346,8 +348,7 @@ void addGraspsOption(CLI::App& cmd, std::string& file) {
 
 grasps::PuzzleRobot loadRobotOption(const scene::Puzzle& puzzle, const std::string& robot_file,
                                     const std::string& grasps_file) {
-  const std::vector<std::filesystem::path> package_path(g_package_path.begin(), g_package_path.end());
-  grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(puzzle, robot_file, package_path);
+  grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(puzzle, robot_file, packagePathOption());
   if (!grasps_file.empty()) grasps::useGraspSet(pr, puzzle, grasps_file);
   return pr;
 }

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "regrip/grasps/setup.hpp"
 #include "regrip/manipulation/grasp_sequence.hpp"
@@ -24,6 +25,8 @@ CLI::Option* addRobotOption(CLI::App& cmd, std::string& file);
 /// --package-path DIR (repeatable): ROS package roots for package:// URIs, searched
 /// first (docs/robot.md, "URDF support"); loadRobotOption passes them on.
 void addPackagePathOption(CLI::App& cmd);
+/// The directories given with --package-path to the command that runs.
+std::vector<std::filesystem::path> packagePathOption();
 
 void addSceneCommands(CLI::App& app);         // cmd_scene.cpp: scene check | export
 void addBenchCommands(CLI::App& app);         // cmd_bench.cpp: bench ompl | object (+ addRobotBenchCommands)
@@ -32,6 +35,7 @@ void addPlanCommands(CLI::App& app);          // cmd_plan.cpp: plan object
 void addPlanValidateCommand(CLI::App& plan);  // cmd_plan_validate.cpp: plan validate
 void addRobotCommands(CLI::App& app);         // cmd_robot.cpp: grasps check, zones build | info
 void addRobotBenchCommands(CLI::App& bench);  // cmd_robot.cpp: bench ik (and other robot kernels)
+void addRobotSetupCommand(CLI::App& app);     // cmd_robot_setup.cpp: robot setup (an SRDF)
 void addViewCommands(CLI::App& app);          // cmd_view.cpp: view
 void addSolveCommands(CLI::App& app);         // cmd_solve.cpp: solve (paper III-D)
 void addSolveBenchCommands(CLI::App& bench);  // cmd_bench_solve.cpp: bench solve (paper Table I)

@@ -82,38 +82,58 @@ fs::path resolveRobotFileField(const Reader& field, const fs::path& robot_file_d
   return file;
 }
 
+// The files and load options a robot file names (docs/robot.md, "Finding the
+// robot"): urdf:, groups: and srdf: are paths relative to the robot file's
+// directory or package:// URIs; without urdf: the robot is <name>/ on the robot
+// search path, its groups file beside its URDF. `package_path` (--package-path)
+// comes before the file's own package_path.
+namespace {
+RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vector<fs::path>& package_path) {
+  top.onlyKeys({"format", "robot", "urdf", "groups", "srdf", "joint_limits", "package_path", "base_pose"});
+  const std::string f = top["format"].string();
+  if (f != kRobotFormat)
+    top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
+  RobotFiles rf;
+  rf.robot = top["robot"].string();
+  const fs::path dir = file.parent_path();
+  rf.options.package_path = package_path;
+  if (top.has("package_path")) {
+    const Reader pp = top["package_path"];
+    for (std::size_t i = 0; i < pp.size(); ++i) rf.options.package_path.push_back(dir / pp[i].string());
+  }
+  const auto& roots = rf.options.package_path;
+  const fs::path robot_dir = top.has("urdf") ? fs::path() : findRobotDir(top["robot"], rf.robot, dir);
+  rf.urdf = top.has("urdf") ? resolveRobotFileField(top["urdf"], dir, roots) : robot_dir / (rf.robot + ".urdf");
+  rf.groups = top.has("groups") ? resolveRobotFileField(top["groups"], dir, roots)
+              : top.has("urdf") ? rf.urdf.parent_path() / "groups.yaml"
+                                : robot_dir / "groups.yaml";
+  if (top.has("srdf")) rf.options.srdf = resolveRobotFileField(top["srdf"], dir, roots);
+  if (top.has("joint_limits")) {
+    const std::string l = top["joint_limits"].string();
+    if (l != "soft" && l != "hard") top["joint_limits"].fail("must be 'soft' or 'hard', not '" + l + "'");
+    rf.options.soft_limits = l == "soft";
+  }
+  return rf;
+}
+}  // namespace
+
+RobotFiles readRobotFiles(const fs::path& robot_file, const std::vector<fs::path>& package_path) {
+  return robotFilesOf(Reader::loadFile(robot_file.string()), robot_file, package_path);
+}
+
 PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_file,
                             const std::vector<fs::path>& package_path) {
   PuzzleRobot pr;
   pr.file = puzzleRobotFile(puzzle, robot_file);
   const Reader top = Reader::loadFile(pr.file.string());
-  top.onlyKeys({"format", "robot", "urdf", "groups", "package_path", "base_pose"});
-  const std::string f = top["format"].string();
-  if (f != kRobotFormat)
-    top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
-  const std::string name = top["robot"].string();
+  const RobotFiles rf = robotFilesOf(top, pr.file, package_path);
+  const std::string& name = rf.robot;
   if (!puzzle.scene.robot.empty() && puzzle.scene.robot != name)
     top["robot"].fail("names robot '" + name + "' but " + puzzle.scene.file.string() + " is for robot '" +
                       puzzle.scene.robot + "'");
-  // urdf: and groups: are paths relative to the robot file's directory or
-  // package:// URIs; without urdf: the robot is <name>/ on the robot search path
-  // (docs/robot.md, "Finding the robot"), its groups file beside its URDF.
-  const fs::path dir = pr.file.parent_path();
-  robot::LoadOptions opts;
-  opts.package_path = package_path;  // the command line's first, then the file's
-  if (top.has("package_path")) {
-    const Reader pp = top["package_path"];
-    for (std::size_t i = 0; i < pp.size(); ++i) opts.package_path.push_back(dir / pp[i].string());
-  }
-  const fs::path robot_dir = top.has("urdf") ? fs::path() : findRobotDir(top["robot"], name, dir);
-  const fs::path urdf =
-      top.has("urdf") ? resolveRobotFileField(top["urdf"], dir, opts.package_path) : robot_dir / (name + ".urdf");
-  const fs::path groups = top.has("groups") ? resolveRobotFileField(top["groups"], dir, opts.package_path)
-                          : top.has("urdf") ? urdf.parent_path() / "groups.yaml"
-                                            : robot_dir / "groups.yaml";
-  pr.model = robot::RobotModel::load(urdf, groups, opts);
+  pr.model = robot::RobotModel::load(rf.urdf, rf.groups, rf.options);
   if (pr.model->name() != name)
-    top["robot"].fail("names robot '" + name + "' but " + urdf.string() + " is robot '" + pr.model->name() + "'");
+    top["robot"].fail("names robot '" + name + "' but " + rf.urdf.string() + " is robot '" + pr.model->name() + "'");
   pr.X_WR = top["base_pose"].pose();
   useGraspSet(pr, puzzle, puzzle.dir / "grasps.yaml");
   return pr;
