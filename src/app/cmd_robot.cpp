@@ -1,4 +1,4 @@
-// regrip grasps check | zones build | zones info | bench ik (paper section III-B); the
+// regrip grasps check | zones build | zones merge | zones info | bench ik (paper section III-B); the
 // --grasps option shared by the commands that use the puzzle's robot.
 #include <algorithm>
 #include <chrono>
@@ -16,6 +16,7 @@
 #include "regrip/core/error.hpp"
 #include "regrip/grasps/feasibility.hpp"
 #include "regrip/grasps/setup.hpp"
+#include "regrip/grasps/zone_shards.hpp"
 #include "regrip/grasps/zone_store.hpp"
 #include "regrip/grasps/zones.hpp"
 #include "regrip/roadmap/store.hpp"
@@ -107,13 +108,14 @@ int graspsCheck(const GraspsCheckOptions& o) {
   return 0;
 }
 
-// ---- zones build | info ---------------------------------------------------------------
+// ---- zones build | merge | info -------------------------------------------------------
 
 struct ZonesBuildOptions {
   std::string puzzle, robot, store, grasps;
   int threads = 0;
   bool all = false;
   std::uint64_t seed = 1;
+  std::string shard, out;  ///< --shard I/N --out FILE: one slice into a shard file (docs/robot.md)
 };
 
 void progressBar(std::size_t done, std::size_t total, double seconds) {
@@ -124,8 +126,50 @@ void progressBar(std::size_t done, std::size_t total, double seconds) {
   std::fflush(stderr);
 }
 
+/// `zones build --shard I/N --out FILE`: the slice into a shard file; the store is only read.
+int zonesBuildShard(const ZonesBuildOptions& o, const grasps::PuzzleRobot& pr, const roadmap::RoadmapStore& store,
+                    const roadmap::Graph& graph, const grasps::GraspChecker& checker,
+                    const grasps::ZoneParams& params) {
+  const grasps::ZoneShard& shard = params.shard;
+  const grasps::ZoneInputs inputs = grasps::zoneInputs(pr, checker.params(), params);
+  const grasps::ZoneBuildPlan plan = grasps::planZoneBuild(store, graph.vertexCount(), inputs.hash, o.all);
+  if (plan.reason == grasps::ZoneBuildPlan::Reason::kUpToDate)
+    std::fprintf(stderr, "zones of %s are up to date: shard %s holds nothing to merge\n", o.store.c_str(),
+                 shard.str().c_str());
+  else
+    std::fprintf(stderr, "computing shard %s of the zones for %zu of %d vertices, %zu arms, %zu grasps (%s)\n",
+                 shard.str().c_str(), plan.vertices.size(), graph.vertexCount(), pr.model->arms().size(),
+                 pr.grasps.grasps.size(), grasps::toString(plan.reason));
+  InterruptGuard guard;
+  const auto t0 = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const grasps::ZoneShardResult r = grasps::buildZoneShard(
+      store, checker, graph, inputs, o.all, params, o.out,
+      [&](std::size_t d, std::size_t t) { progressBar(d, t, elapsed()); }, &InterruptGuard::flag());
+  if (!plan.vertices.empty()) std::fprintf(stderr, "\n");
+  if (r.status == grasps::ZoneShardResult::Status::kCancelled) {
+    std::fprintf(stderr, "interrupted after %zu of %zu vertices: no shard written to %s\n", r.vertices_done,
+                 plan.vertices.size(), o.out.c_str());
+    return 130;
+  }
+  std::printf(
+      "zones shard %s -> %s: %zu of the %zu (vertex, arm, grasp) records of %zu vertices, %zu with a "
+      "non-zero zone, %.1f s on %d threads\n",
+      shard.str().c_str(), o.out.c_str(), r.records, r.tasks, plan.vertices.size(), r.nonzero, elapsed(),
+      o.threads > 0 ? o.threads : int(std::thread::hardware_concurrency()));
+  return 0;
+}
+
 int zonesBuild(const ZonesBuildOptions& o) {
   if (o.threads < 0) throw InputError("", "--threads", "must be >= 0");
+  grasps::ZoneParams params;
+  params.threads = o.threads;
+  params.seed = o.seed;
+  if (!o.shard.empty() || !o.out.empty()) {
+    if (o.shard.empty()) throw InputError("", "--shard", "--out FILE writes a shard: give --shard I/N with it");
+    params.shard = grasps::ZoneShard::parse(o.shard, "--shard");
+    if (o.out.empty()) throw InputError("", "--out", "--shard I/N writes its slice to a file: give --out FILE");
+  }
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
   const grasps::PuzzleRobot pr = loadRobotOption(pz, o.robot, o.grasps);
   auto store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), false);
@@ -133,9 +177,7 @@ int zonesBuild(const ZonesBuildOptions& o) {
   // Zones are computed in the scene alone (paper III-B: offline, after roadmap
   // construction); problem obstacles are the online planner's business.
   const grasps::GraspChecker checker(pr.model, pr.X_WR, pz.scene.world(), pr.grasps);
-  grasps::ZoneParams params;
-  params.threads = o.threads;
-  params.seed = o.seed;
+  if (!o.out.empty()) return zonesBuildShard(o, pr, store, graph, checker, params);
   const std::string hash = grasps::zoneInputsHash(pr, checker.params(), params);
   const grasps::ZoneBuildPlan plan = grasps::planZoneBuild(store, graph.vertexCount(), hash, o.all);
   if (plan.reason == grasps::ZoneBuildPlan::Reason::kUpToDate) {
@@ -162,6 +204,22 @@ int zonesBuild(const ZonesBuildOptions& o) {
       "zones %s: %zu vertices, %zu (vertex, arm, grasp) records, %zu with a non-zero zone, %.1f s on %d threads\n",
       o.store.c_str(), n, r.records, r.nonzero, elapsed(),
       o.threads > 0 ? o.threads : int(std::thread::hardware_concurrency()));
+  return 0;
+}
+
+int zonesMerge(const std::string& file, const std::vector<std::string>& shard_files) {
+  // The store must exist and be a store; the shards say which scene and roadmap they are of.
+  auto store = roadmap::RoadmapStore::openForReading(file);
+  const std::vector<std::filesystem::path> shards(shard_files.begin(), shard_files.end());
+  const grasps::ZoneMergeResult r = grasps::mergeZoneShards(store, shards);
+  if (r.status == grasps::ZoneMergeResult::Status::kNothingToMerge) {
+    std::printf("zones of %s were up to date when the %d shards were built: nothing merged\n", file.c_str(), r.shards);
+    return 0;
+  }
+  std::printf(
+      "merged %d shards into %s: %zu vertices (%s), %zu (vertex, arm, grasp) records, %zu with a non-zero "
+      "zone, inputs hash %s\n",
+      r.shards, file.c_str(), r.vertices, grasps::toString(r.reason), r.records, r.nonzero, r.inputs_hash.c_str());
   return 0;
 }
 
@@ -367,8 +425,22 @@ void addRobotCommands(CLI::App& app) {
   build->add_option("--threads", zb.threads, "worker threads (0: all cores)")->capture_default_str();
   build->add_flag("--all", zb.all, "recompute every vertex");
   build->add_option("--seed", zb.seed, "base seed of the per-(vertex, arm, grasp) IK restarts")->capture_default_str();
+  build->add_option("--shard", zb.shard,
+                    "compute only slice I of N (1 <= I <= N) of the (vertex, arm, grasp) work, into --out; the "
+                    "store is only read (`zones merge` puts the N shards in; docs/robot.md)");
+  build->add_option("--out", zb.out, "with --shard: the shard file to write (replaced when it exists)");
   build->callback([] {
     const int rc = zonesBuild(zb);
+    if (rc != 0) std::exit(rc);
+  });
+  static std::string merge_store;
+  static std::vector<std::string> merge_shards;
+  auto* merge = zn->add_subcommand(
+      "merge", "put the N shards of one `zones build --shard I/N` into the store, in one transaction (all N needed)");
+  merge->add_option("--store", merge_store, "roadmap store the shards were built from")->required();
+  merge->add_option("shards", merge_shards, "shard files (all N of one build, in any order)")->required();
+  merge->callback([] {
+    const int rc = zonesMerge(merge_store, merge_shards);
     if (rc != 0) std::exit(rc);
   });
   static std::string info_store, info_puzzle, info_robot;

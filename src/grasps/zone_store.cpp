@@ -4,6 +4,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "regrip/core/error.hpp"
 #include "regrip/core/hash.hpp"
 
 namespace regrip::grasps {
@@ -28,10 +29,11 @@ void addFile(Fnv1a& h, const std::filesystem::path& f) {
 
 }  // namespace
 
-std::string zoneInputsHash(const PuzzleRobot& robot, const FeasibilityParams& f, const ZoneParams& z) {
-  Fnv1a h;
-  h.add(robot.grasps.hash());
-  addFile(h, robot.file);  // robot.yaml: the robot's name, files and base pose
+namespace {
+
+// The robot: robot.yaml (its name, files and base pose), the URDF, its meshes, the groups file.
+void addRobot(Fnv1a& h, const PuzzleRobot& robot) {
+  addFile(h, robot.file);
   const robot::RobotModel& model = *robot.model;
   addFile(h, model.urdfFile());
   for (const auto& m : model.meshFiles()) addFile(h, m);
@@ -40,11 +42,32 @@ std::string zoneInputsHash(const PuzzleRobot& robot, const FeasibilityParams& f,
   for (double v : {robot.X_WR.p.x(), robot.X_WR.p.y(), robot.X_WR.p.z(), robot.X_WR.q.w(), robot.X_WR.q.x(),
                    robot.X_WR.q.y(), robot.X_WR.q.z()})
     h.add(v);
+}
+
+void addParams(Fnv1a& h, const FeasibilityParams& f, const ZoneParams& z) {
   const robot::IkParams& ik = f.ik;
   for (double v : {ik.position_tolerance, ik.orientation_tolerance, ik.max_joint_step, ik.initial_damping}) h.add(v);
   for (int v : {ik.max_iterations, ik.max_attempts, f.collision_free_attempts}) h.add(std::uint64_t(v));
   h.add(z.seed);
-  return h.hex();
+}
+
+}  // namespace
+
+ZoneInputs zoneInputs(const PuzzleRobot& robot, const FeasibilityParams& f, const ZoneParams& z) {
+  Fnv1a all, rh, ph;
+  // The order of the parts in the whole is the one stores have recorded since the
+  // hash covered them (grasp set, robot, parameters): changing it would recompute
+  // every store's zones once.
+  all.add(robot.grasps.hash());
+  addRobot(all, robot);
+  addParams(all, f, z);
+  addRobot(rh, robot);
+  addParams(ph, f, z);
+  return {rh.hex(), robot.grasps.hash(), ph.hex(), all.hex()};
+}
+
+std::string zoneInputsHash(const PuzzleRobot& robot, const FeasibilityParams& f, const ZoneParams& z) {
+  return zoneInputs(robot, f, z).hash;
 }
 
 const char* toString(ZoneBuildPlan::Reason r) {
@@ -78,6 +101,7 @@ ZoneBuildPlan planZoneBuild(const roadmap::RoadmapStore& store, int vertex_count
 ZoneBuildResult buildZones(roadmap::RoadmapStore& store, const GraspChecker& checker, const roadmap::Graph& graph,
                            const std::string& inputs_hash, bool all, const ZoneParams& params,
                            const ZoneProgress& progress, const std::atomic<bool>* cancel) {
+  REGRIP_CHECK(params.shard.whole(), "buildZones stores the whole build; a shard goes to buildZoneShard");
   ZoneBuildResult out;
   out.plan = planZoneBuild(store, graph.vertexCount(), inputs_hash, all);
   if (out.plan.reason == ZoneBuildPlan::Reason::kUpToDate) return out;

@@ -8,14 +8,33 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <string>
 
 #include "regrip/core/error.hpp"
 
 namespace regrip::grasps {
 
+ZoneShard ZoneShard::parse(const std::string& text, const std::string& field) {
+  // Digits only on both sides: "1/3", not "+1/3", " 1/3" or "1/3x".
+  const auto slash = text.find('/');
+  auto number = [&](const std::string& s) -> long long {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stoll(s);
+  };
+  const long long i = slash == std::string::npos ? -1 : number(text.substr(0, slash));
+  const long long n = slash == std::string::npos ? -1 : number(text.substr(slash + 1));
+  if (i < 0 || n < 0) throw InputError("", field, "'" + text + "' is not I/N (shard I of N, 1 <= I <= N, e.g. 2/3)");
+  if (n < 1 || i < 1 || i > n)
+    throw InputError("", field, "'" + text + "': shard I of N needs 1 <= I <= N (shards are numbered from 1)");
+  return {int(i), int(n)};
+}
+
+void ZoneShard::validate() const { REGRIP_CHECK(count >= 1 && index >= 1 && index <= count, "shard 1 <= I <= N"); }
+
 void ZoneParams::validate() const {
   REGRIP_CHECK(threads >= 0, "threads must be >= 0");
   REGRIP_CHECK(batch_vertices > 0, "batch_vertices must be positive");
+  shard.validate();
 }
 
 std::uint64_t zoneSeed(std::uint64_t base, roadmap::VertexId v, int arm, int grasp) {
@@ -52,6 +71,14 @@ double zoneValue(const GraspChecker& checker, GraspWorkspace& ws, const roadmap:
   return z;
 }
 
+std::vector<roadmap::ArmGrasp> zonePairs(const GraspChecker& checker) {
+  std::vector<roadmap::ArmGrasp> pairs;
+  for (int a = 0; a < int(checker.model().arms().size()); ++a)
+    for (int g = 0; g < int(checker.grasps().grasps.size()); ++g)
+      if (checker.graspForArm(a, g)) pairs.push_back({a, g});
+  return pairs;
+}
+
 ZoneResult computeZones(const GraspChecker& checker, const roadmap::Graph& graph,
                         const std::vector<roadmap::VertexId>& vertices_in, const ZoneParams& params,
                         const ZoneProgress& progress, const std::atomic<bool>* cancel) {
@@ -61,13 +88,7 @@ ZoneResult computeZones(const GraspChecker& checker, const roadmap::Graph& graph
     vertices.resize(graph.vertexCount());
     std::iota(vertices.begin(), vertices.end(), 0);
   }
-  struct Pair {
-    int arm, grasp;
-  };
-  std::vector<Pair> pairs;
-  for (int a = 0; a < int(checker.model().arms().size()); ++a)
-    for (int g = 0; g < int(checker.grasps().grasps.size()); ++g)
-      if (checker.graspForArm(a, g)) pairs.push_back({a, g});
+  const std::vector<roadmap::ArmGrasp> pairs = zonePairs(checker);
 
   ZoneResult out;
   tbb::task_arena arena(params.threads > 0 ? params.threads : tbb::task_arena::automatic);
@@ -79,16 +100,23 @@ ZoneResult computeZones(const GraspChecker& checker, const roadmap::Graph& graph
       break;
     }
     const std::size_t b1 = std::min(vertices.size(), b0 + std::size_t(params.batch_vertices));
-    std::vector<roadmap::ZoneRecord> batch((b1 - b0) * per_vertex);
+    // The batch's tasks of this shard (all of them for the whole build), in
+    // (vertex, pair) order.
+    std::vector<std::pair<roadmap::VertexId, const roadmap::ArmGrasp*>> tasks;
+    tasks.reserve((b1 - b0) * per_vertex);
+    for (std::size_t i = b0; i < b1; ++i)
+      for (std::size_t p = 0; p < per_vertex; ++p)
+        if (params.shard.contains(vertices[i], p)) tasks.push_back({vertices[i], &pairs[p]});
+    std::vector<roadmap::ZoneRecord> batch(tasks.size());
     arena.execute([&] {
       tbb::parallel_for(
           tbb::blocked_range<std::size_t>(0, batch.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
             GraspWorkspace& ws = workspaces.local();
             for (std::size_t t = r.begin(); t != r.end(); ++t) {
-              const roadmap::VertexId v = vertices[b0 + t / per_vertex];
-              const Pair& p = pairs[t % per_vertex];
-              batch[t] = {v, p.arm, p.grasp,
-                          zoneValue(checker, ws, graph, v, p.arm, p.grasp, zoneSeed(params.seed, v, p.arm, p.grasp))};
+              const auto [v, p] = tasks[t];
+              batch[t] = {
+                  v, p->arm, p->grasp,
+                  zoneValue(checker, ws, graph, v, p->arm, p->grasp, zoneSeed(params.seed, v, p->arm, p->grasp))};
             }
           });
     });

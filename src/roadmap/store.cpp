@@ -1,13 +1,10 @@
 #include "regrip/roadmap/store.hpp"
 
-#include <sqlite3.h>
-
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <set>
 #include <stdexcept>
 
+#include "detail/sqlite.hpp"
 #include "regrip/core/error.hpp"
 
 namespace regrip::roadmap {
@@ -71,95 +68,11 @@ ALTER TABLE edges DROP COLUMN cost;
 UPDATE meta SET value = '2' WHERE key = 'format_version';
 )sql";
 
-/// A prepared statement that finalizes itself.
-class Stmt {
- public:
-  Stmt(sqlite3* db, const char* sql, const std::string& file) : db_(db), file_(file) {
-    if (sqlite3_prepare_v2(db, sql, -1, &s_, nullptr) != SQLITE_OK) fail("prepare");
-  }
-  ~Stmt() { sqlite3_finalize(s_); }
-  Stmt& bind(int i, double v) { return check(sqlite3_bind_double(s_, i, v)); }
-  Stmt& bind(int i, long long v) { return check(sqlite3_bind_int64(s_, i, v)); }
-  Stmt& bind(int i, int v) { return check(sqlite3_bind_int64(s_, i, v)); }
-  Stmt& bind(int i, const std::string& v) {
-    return check(sqlite3_bind_text(s_, i, v.c_str(), int(v.size()), SQLITE_TRANSIENT));
-  }
-  bool step() {
-    const int rc = sqlite3_step(s_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    fail("step");
-  }
-  void run() {
-    step();
-    sqlite3_reset(s_);
-    sqlite3_clear_bindings(s_);
-  }
-  double real(int c) const { return sqlite3_column_double(s_, c); }
-  long long integer(int c) const { return sqlite3_column_int64(s_, c); }
-  std::string text(int c) const {
-    const auto* t = sqlite3_column_text(s_, c);
-    return t ? reinterpret_cast<const char*>(t) : "";
-  }
-
- private:
-  Stmt& check(int rc) {
-    if (rc != SQLITE_OK) fail("bind");
-    return *this;
-  }
-  [[noreturn]] void fail(const char* what) {
-    throw InputError(file_, "", std::string("roadmap store: SQLite ") + what + ": " + sqlite3_errmsg(db_));
-  }
-  sqlite3* db_;
-  sqlite3_stmt* s_ = nullptr;
-  std::string file_;
-};
-
-void exec(sqlite3* db, const char* sql, const std::string& file) {
-  char* err = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = err ? err : sqlite3_errmsg(db);
-    sqlite3_free(err);
-    throw InputError(file, "", "roadmap store: " + msg);
-  }
-}
-
-/// One write transaction: committed by commit(), rolled back if destroyed before.
-class Transaction {
- public:
-  Transaction(sqlite3* db, const std::string& file) : db_(db), file_(file) { exec(db, "BEGIN IMMEDIATE", file); }
-  ~Transaction() {
-    if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-  }
-  void commit() {
-    exec(db_, "COMMIT", file_);
-    done_ = true;
-  }
-
- private:
-  sqlite3* db_;
-  std::string file_;
-  bool done_ = false;
-};
-
-std::string nowIso() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-sqlite3* openDb(const std::filesystem::path& file, bool create) {
-  sqlite3* db = nullptr;
-  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
-  if (sqlite3_open_v2(file.c_str(), &db, flags, nullptr) != SQLITE_OK) {
-    const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw InputError(file.string(), "", "cannot open roadmap store: " + msg);
-  }
-  sqlite3_busy_timeout(db, 5000);
-  return db;
-}
+using detail::exec;
+using detail::nowIso;
+using detail::openDb;
+using detail::Stmt;
+using detail::Transaction;
 
 }  // namespace
 

@@ -32,6 +32,17 @@ inline constexpr const char* kZoneInputsKey = "grasp_set_hash";
 std::string zoneInputsHash(const PuzzleRobot& robot, const FeasibilityParams& feasibility = {},
                            const ZoneParams& zones = {});
 
+/// The zone inputs hash and its parts, so that a mismatch can say which input
+/// differs (zone shards, zone_shards.hpp). Each is 16 hex digits.
+struct ZoneInputs {
+  std::string robot;      ///< robot.yaml, the URDF, its meshes, the groups file, the pose as loaded
+  std::string grasp_set;  ///< GraspSet::hash()
+  std::string params;     ///< the feasibility parameters and the zone seed
+  std::string hash;       ///< zoneInputsHash(): all of the above, what the store records
+};
+ZoneInputs zoneInputs(const PuzzleRobot& robot, const FeasibilityParams& feasibility = {},
+                      const ZoneParams& zones = {});
+
 /// Which vertices a zones build computes.
 struct ZoneBuildPlan {
   enum class Reason {
@@ -60,7 +71,9 @@ struct [[nodiscard]] ZoneBuildResult {
 };
 
 /// Plans the build, computes the zones (computeZones: progress and cancellation
-/// between batches) and stores them with the inputs hash in one transaction. When
+/// between batches) and stores them with the inputs hash in one transaction
+/// (`params.shard` must be the whole build: a slice goes to a shard file,
+/// buildZoneShard in zone_shards.hpp). When
 /// cancelled nothing is stored and the store keeps its previous zones. When the
 /// plan has no vertices but the graph is empty, the (empty) zones and the hash are
 /// stored.

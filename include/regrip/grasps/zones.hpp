@@ -10,19 +10,45 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "regrip/grasps/feasibility.hpp"
 #include "regrip/roadmap/graph.hpp"
 #include "regrip/roadmap/store.hpp"
+#include "regrip/roadmap/zone_shard_file.hpp"
 
 namespace regrip::grasps {
+
+/// One of `count` disjoint slices of a zones build's (vertex, arm, grasp) tasks,
+/// for building zones on several machines (docs/robot.md, "Zones across
+/// machines"). Task (v, p) -- vertex id v, the p-th (arm, grasp) pair of the
+/// build in arm-major order -- belongs to slice ((v + p) mod count) + 1: each
+/// vertex's pairs are dealt across the slices, and each pair across the vertices,
+/// so neither a costly vertex nor a costly grasp lands on one machine, and the
+/// slices' task counts differ by less than `count`. A function of the ids alone:
+/// every machine computes the same slices.
+struct ZoneShard {
+  int index = 1;  ///< 1-based: 1 <= index <= count
+  int count = 1;  ///< the number of slices; 1: the whole build
+  bool whole() const { return count == 1; }
+  bool contains(roadmap::VertexId v, std::size_t pair) const {
+    return (std::size_t(v) + pair) % std::size_t(count) == std::size_t(index - 1);
+  }
+  std::string str() const { return std::to_string(index) + "/" + std::to_string(count); }
+  /// "I/N" with 1 <= I <= N.
+  /// @throws InputError naming `field` otherwise.
+  static ZoneShard parse(const std::string& text, const std::string& field);
+  /// @throws std::logic_error unless 1 <= index <= count.
+  void validate() const;
+};
 
 struct ZoneParams {
   int threads = 0;         ///< worker threads; 0: all cores
   int batch_vertices = 8;  ///< vertices per batch (progress and cancellation granularity)
   std::uint64_t seed = 1;  ///< base seed of the per-task generators
-  /// @throws std::logic_error on a negative thread count or a non-positive batch.
+  ZoneShard shard;         ///< which slice of the tasks to compute (default: all of them)
+  /// @throws std::logic_error on a negative thread count, a non-positive batch or a bad shard.
   void validate() const;
 };
 
@@ -41,8 +67,13 @@ std::uint64_t zoneSeed(std::uint64_t base, roadmap::VertexId v, int arm, int gra
 double zoneValue(const GraspChecker& checker, GraspWorkspace& ws, const roadmap::Graph& graph, roadmap::VertexId v,
                  int arm, int grasp, std::uint64_t seed);
 
-/// Zones of `vertices` (every vertex when empty) for every arm and its grasps.
-/// `cancel`, when given, is polled between batches.
+/// The (arm, grasp) pairs of a zones build in task order: every arm, and the
+/// grasps of the set that arm may use (GraspChecker::graspForArm), arm-major.
+std::vector<roadmap::ArmGrasp> zonePairs(const GraspChecker& checker);
+
+/// Zones of `vertices` (every vertex when empty) for every arm and its grasps, or
+/// of `params.shard`'s slice of those tasks. `cancel`, when given, is polled
+/// between batches; progress counts the vertices of the batches done.
 ZoneResult computeZones(const GraspChecker& checker, const roadmap::Graph& graph,
                         const std::vector<roadmap::VertexId>& vertices, const ZoneParams& params = {},
                         const ZoneProgress& progress = {}, const std::atomic<bool>* cancel = nullptr);
