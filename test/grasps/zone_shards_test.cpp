@@ -210,6 +210,18 @@ TEST_F(ZoneShards, AnIncrementalBuildMergesAsTheOneMachineBuildDoes) {
   const auto r = buildZones(one, *checker_, grown, inputs_.hash, false);
   EXPECT_EQ(r.plan.reason, ZoneBuildPlan::Reason::kEdgesChanged);
   const auto files = shards(many, grown, 3, "grown");
+  {
+    // Planned on top of the store's zones for these inputs: once the store holds
+    // zones of other inputs (seed 2), the shards of the stale vertices no longer fit.
+    auto copy = newStore("copy.db", graph_);
+    (void)buildZones(copy, *checker_, graph_, inputs_.hash, false);
+    copy.saveGraph(grown);
+    const auto copy_files = shards(copy, grown, 2, "copy");
+    ZoneParams seeded;
+    seeded.seed = 2;
+    (void)buildZones(copy, *checker_, grown, zoneInputsHash(robot_, checker_->params(), seeded), false, seeded);
+    expectRefused(copy, copy_files, copy_files.front(), "plan");
+  }
   const roadmap::ZoneShardFile f = roadmap::readZoneShardFile(files.front());
   EXPECT_EQ(f.vertices, (std::vector<roadmap::VertexId>{2, 5}));
   EXPECT_EQ(f.meta.at("plan"), "edges_changed");
