@@ -298,6 +298,15 @@ TEST_F(ZoneShards, ShardsThatDoNotBelongAreRefusedAndTheStoreKeepsItsZones) {
   const fs::path overlapping = dir_ / "overlap_1_of_3";
   roadmap::writeZoneShardFile(overlapping, overlap);
   expectRefused(store, {good[0], good[1], overlapping}, overlapping, "zones");
+  // A record moved from shard 2/3 to 1/3 (each the right size, no record twice).
+  roadmap::ZoneShardFile moved1 = s1, moved2 = s2;
+  moved1.zones.back() = s2.zones.front();
+  moved2.zones.erase(moved2.zones.begin());
+  moved2.zones.push_back(s1.zones.back());
+  const fs::path moved1_file = dir_ / "moved_1_of_3", moved2_file = dir_ / "moved_2_of_3";
+  roadmap::writeZoneShardFile(moved1_file, moved1);
+  roadmap::writeZoneShardFile(moved2_file, moved2);
+  expectRefused(store, {good[0], moved1_file, moved2_file}, moved1_file, "zones");
   roadmap::ZoneShardFile truncated = s1;
   truncated.zones.pop_back();
   const fs::path short_file = dir_ / "short_1_of_3";

@@ -25,9 +25,9 @@ namespace regrip::grasps {
 /// machines"). Task (v, p) -- vertex id v, the p-th (arm, grasp) pair of the
 /// build in arm-major order -- belongs to slice ((v + p) mod count) + 1: each
 /// vertex's pairs are dealt across the slices, and each pair across the vertices,
-/// so neither a costly vertex nor a costly grasp lands on one machine, and the
-/// slices' task counts differ by less than `count`. A function of the ids alone:
-/// every machine computes the same slices.
+/// so neither a costly vertex nor a costly grasp lands on one machine; each slice
+/// gets floor(P/count) or ceil(P/count) of a vertex's P pairs. A function of the
+/// ids alone: every machine computes the same slices.
 struct ZoneShard {
   int index = 1;  ///< 1-based: 1 <= index <= count
   int count = 1;  ///< the number of slices; 1: the whole build
