@@ -87,22 +87,11 @@ class ZoneShards : public ::testing::Test {
     robot_.grasps = test::subset(b.robot.grasps, {"aligned_194", "aligned_166", "side_110"});
     checker_ = std::make_unique<GraspChecker>(robot_.model, robot_.X_WR, b.puzzle.scene.world(), robot_.grasps);
     inputs_ = zoneInputs(robot_, checker_->params());
-    // Around a pose where aligned_194's tool faces the card 15 cm in front of it
-    // (as in zones_test): feasible and infeasible grasps, edges into the card.
-    Eigen::Matrix3d R;
-    R.col(0) = Vector3d(0, -1, 0);
-    R.col(1) = Vector3d(0, 0, 1);
-    R.col(2) = R.col(0).cross(R.col(1));
-    X0_ = Configuration(Vector3d(0, 0.15, 0), Eigen::Quaterniond(R)) * robot_.grasps.grasps[0].grasp_pose.inverse();
-    graph_.addVertex(X0_);
-    graph_.addVertex(moved({0, -0.2, 0}));  // through the card
-    graph_.addVertex(moved({0.05, 0, 0}));
-    graph_.addVertex(moved({0, 0, 0.04}));
-    graph_.addVertex(moved({0.3, 0.3, 0.3}));  // isolated
-    graph_.addEdge(0, 1);
-    graph_.addEdge(0, 2);
-    graph_.addEdge(0, 3);
-    graph_.addEdge(2, 3);
+    // Around aligned_194 facing the card (as in zones_test): feasible and
+    // infeasible grasps, an edge into the card.
+    const test::FrontOfCard f(robot_.grasps.grasps[0]);
+    X0_ = f.X0;
+    graph_ = f.graph;
   }
   void TearDown() override { fs::remove_all(dir_); }
 

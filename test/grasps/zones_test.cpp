@@ -18,23 +18,7 @@ class Zones : public ::testing::Test {
     const auto& b = test::Bundled::get();
     set_ = test::subset(b.robot.grasps, {"aligned_194", "aligned_166", "side_110"});
     checker_ = std::make_unique<GraspChecker>(b.robot.model, b.robot.X_WR, b.puzzle.scene.world(), set_);
-    // Around a pose where aligned_194's tool faces the card 15 cm in front of it.
-    Eigen::Matrix3d R;
-    R.col(0) = Vector3d(0, -1, 0);
-    R.col(1) = Vector3d(0, 0, 1);
-    R.col(2) = R.col(0).cross(R.col(1));
-    const Configuration X0 =
-        Configuration(Vector3d(0, 0.15, 0), Eigen::Quaterniond(R)) * set_.grasps[0].grasp_pose.inverse();
-    auto moved = [&](const Vector3d& d) { return Configuration(X0.p + d, X0.q); };
-    graph_.addVertex(X0);
-    graph_.addVertex(moved({0, -0.2, 0}));  // through the card
-    graph_.addVertex(moved({0.05, 0, 0}));
-    graph_.addVertex(moved({0, 0, 0.04}));
-    graph_.addVertex(moved({0.3, 0.3, 0.3}));  // isolated
-    graph_.addEdge(0, 1);
-    graph_.addEdge(0, 2);
-    graph_.addEdge(0, 3);
-    graph_.addEdge(2, 3);
+    graph_ = test::FrontOfCard(set_.grasps[0]).graph;  // around aligned_194 facing the card
   }
   GraspSet set_;
   std::unique_ptr<GraspChecker> checker_;
