@@ -3,7 +3,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
+#include <bit>
+#include <cstring>
 #include <fstream>
 
 #include "regrip/core/error.hpp"
@@ -67,6 +70,36 @@ void writeObj(const std::filesystem::path& file, const std::vector<std::pair<std
       for (const auto& t : mesh.triangles)
         out << "f " << t[0] + base << ' ' << t[1] + base << ' ' << t[2] + base << '\n';
       base += int(mesh.vertices.size());
+    }
+    if (!out) throw std::runtime_error("error writing " + tmp.string());
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+void writeStl(const std::filesystem::path& file, const Mesh& mesh, const std::string& header) {
+  static_assert(std::endian::native == std::endian::little, "binary STL is little-endian");
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    char head[80] = {};
+    std::memcpy(head, header.data(), std::min<std::size_t>(header.size(), sizeof head));
+    out.write(head, sizeof head);
+    const std::uint32_t count = std::uint32_t(mesh.triangles.size());
+    out.write(reinterpret_cast<const char*>(&count), 4);
+    for (const auto& t : mesh.triangles) {
+      const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+      const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+      float record[12];
+      for (int k = 0; k < 3; ++k) {
+        record[k] = float(n[k]);
+        record[3 + k] = float(a[k]);
+        record[6 + k] = float(b[k]);
+        record[9 + k] = float(c[k]);
+      }
+      out.write(reinterpret_cast<const char*>(record), sizeof record);
+      const std::uint16_t attributes = 0;
+      out.write(reinterpret_cast<const char*>(&attributes), 2);
     }
     if (!out) throw std::runtime_error("error writing " + tmp.string());
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Mesh files through assimp (STL, OBJ, DAE, PLY, ...), and OBJ output.
+// Mesh files through assimp (STL, OBJ, DAE, PLY, ...), and OBJ and STL output.
 #include <filesystem>
 
 #include "regrip/geometry/mesh.hpp"
@@ -17,5 +17,11 @@ void writeObj(const std::filesystem::path& file, const Mesh& mesh, const std::st
 
 /// Writes several named meshes (already in a common frame) as objects of one OBJ file.
 void writeObj(const std::filesystem::path& file, const std::vector<std::pair<std::string, Mesh>>& objects);
+
+/// Writes a binary STL file atomically: the 80-byte header (`header`, cut to 80 characters),
+/// the triangle count, and per triangle its unit normal and three vertices as 32-bit floats
+/// (little-endian), in the mesh's units (STL has none; URDF reads metres).
+/// @throws std::runtime_error when the file cannot be written.
+void writeStl(const std::filesystem::path& file, const Mesh& mesh, const std::string& header = "regrip");
 
 }  // namespace regrip::geometry
