@@ -27,7 +27,7 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_f
   PuzzleRobot pr;
   pr.file = puzzleRobotFile(puzzle, robot_file);
   const Reader top = Reader::loadFile(pr.file.string());
-  top.onlyKeys({"format", "robot", "urdf", "groups", "package_path", "base_pose"});
+  top.onlyKeys({"format", "robot", "urdf", "groups", "package_path", "mesh_collision", "base_pose"});
   const std::string f = top["format"].string();
   if (f != kRobotFormat)
     top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
@@ -45,6 +45,11 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_f
   if (top.has("package_path")) {
     const Reader pp = top["package_path"];
     for (std::size_t i = 0; i < pp.size(); ++i) opts.package_path.push_back(dir / pp[i].string());
+  }
+  if (top.has("mesh_collision")) {  // docs/robot.md, "Mesh collision"
+    const auto mode = robot::parseMeshCollision(top["mesh_collision"].string());
+    if (!mode) top["mesh_collision"].fail("must be 'hull' or 'mesh'");
+    opts.mesh_collision = *mode;
   }
   pr.model = robot::RobotModel::load(urdf, groups, opts);
   if (pr.model->name() != name)

@@ -4,7 +4,6 @@
 #include "regrip/robot/model.hpp"
 
 #include <console_bridge/console.h>
-#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -52,19 +51,6 @@ Configuration toConfiguration(const urdf::Pose& P) {
   double x, y, z, w;
   P.rotation.getQuaternion(x, y, z, w);
   return {Eigen::Vector3d(P.position.x, P.position.y, P.position.z), Eigen::Quaterniond(w, x, y, z).normalized()};
-}
-
-std::shared_ptr<const fcl::CollisionGeometry<double>> bvhOf(const geometry::Mesh& m) {
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Vector3d> pts(m.vertices.begin(), m.vertices.end());
-  std::vector<fcl::Triangle> tris;
-  tris.reserve(m.triangles.size());
-  for (const auto& t : m.triangles) tris.emplace_back(t[0], t[1], t[2]);
-  bvh->beginModel(int(tris.size()), int(pts.size()));
-  bvh->addSubModel(pts, tris);
-  bvh->endModel();
-  bvh->computeLocalAABB();
-  return bvh;
 }
 
 }  // namespace
@@ -291,7 +277,11 @@ class ModelBuilder {
           fail(field + ".mesh.filename", e.message() + " (" + path.string() + ")");
         }
         for (auto& v : mesh.vertices) v = v.cwiseProduct(Eigen::Vector3d(um.scale.x, um.scale.y, um.scale.z));
-        p.fcl = bvhOf(mesh);
+        // Hull or triangles (mesh_collision.hpp); a flat mesh keeps its triangles, said once.
+        auto g = meshCollisionGeometry(mesh, options_.mesh_collision);
+        p.fcl = std::move(g.fcl);
+        p.hull = std::move(g.hull);
+        p.hull_deviation = g.hull_deviation;
         break;
       }
     }

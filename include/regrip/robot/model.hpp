@@ -19,6 +19,7 @@
 #include "regrip/core/configuration.hpp"
 #include "regrip/geometry/mesh.hpp"
 #include "regrip/robot/kinematics.hpp"
+#include "regrip/robot/mesh_collision.hpp"
 
 namespace fcl {
 template <typename S>
@@ -54,6 +55,11 @@ struct CollisionPrimitive {
   Configuration X_LG;                                  ///< geometry in the link frame
   std::shared_ptr<const fcl::CollisionGeometry<double>> fcl;
   std::shared_ptr<const geometry::Mesh> mesh;  ///< triangles in the geometry frame (viewer, exports)
+  /// kMesh checked as its convex hull (LoadOptions::mesh_collision): the hull, else null.
+  std::shared_ptr<const geometry::Mesh> hull;
+  /// How far the hull's surface may stand off the mesh [m] (mesh_collision.hpp,
+  /// hullDeviation): collisions up to this far from the mesh may be reported. 0 without a hull.
+  double hull_deviation = 0;
 };
 
 struct Link {
@@ -98,6 +104,9 @@ struct LoadOptions {
   /// Random configurations sampled to find always-colliding link pairs.
   int acl_samples = 200;
   std::uint64_t acl_seed = 1;
+  /// How <collision><mesh> elements are checked (docs/robot.md, "Mesh collision"): by their
+  /// convex hulls (conservative, fast; the default) or by their triangles.
+  MeshCollision mesh_collision = MeshCollision::kHull;
 };
 
 class RobotModel {
