@@ -20,6 +20,7 @@
 #include "regrip/grasps/zones.hpp"
 #include "regrip/roadmap/store.hpp"
 #include "regrip/robot/ik.hpp"
+#include "regrip/robot/mesh_collision.hpp"
 #include "regrip/scene/scene.hpp"
 
 namespace regrip::app {
@@ -60,6 +61,8 @@ int graspsCheck(const GraspsCheckOptions& o) {
     std::printf("puzzle %s: robot '%s' (%zu links, %d joints, %zu arms), %zu grasps in %s\n", pz.dir.string().c_str(),
                 model.name().c_str(), model.links().size(), model.variableCount(), model.arms().size(),
                 pr.grasps.grasps.size(), pr.grasps.file.string().c_str());
+  if (const std::string m = robot::summarizeMeshCollision(model).str(); !m.empty() && !o.json)
+    std::printf("%s\n", m.c_str());  // docs/robot.md, "Mesh collision"
   int ungraspable = 0;
   for (const auto& problem : pz.problems.problems) {
     const grasps::GraspChecker checker(pr.model, pr.X_WR, pz.worldFor(problem), pr.grasps);
@@ -145,6 +148,8 @@ int zonesBuild(const ZonesBuildOptions& o) {
   const std::size_t n = plan.vertices.size();
   std::fprintf(stderr, "computing zones for %zu of %d vertices, %zu arms, %zu grasps (%s)\n", n, graph.vertexCount(),
                pr.model->arms().size(), pr.grasps.grasps.size(), grasps::toString(plan.reason));
+  if (const std::string m = robot::summarizeMeshCollision(*pr.model).str(); !m.empty())
+    std::fprintf(stderr, "%s\n", m.c_str());  // docs/robot.md, "Mesh collision"
   InterruptGuard guard;
   const auto t0 = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };

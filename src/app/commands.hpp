@@ -27,6 +27,7 @@ void addRoadmapCommands(CLI::App& app);       // cmd_roadmap.cpp: roadmap build 
 void addPlanCommands(CLI::App& app);          // cmd_plan.cpp: plan object
 void addPlanValidateCommand(CLI::App& plan);  // cmd_plan_validate.cpp: plan validate
 void addRobotCommands(CLI::App& app);         // cmd_robot.cpp: grasps check, zones build | info
+void addRobotMeshCommands(CLI::App& app);     // cmd_robot_meshes.cpp: robot export-meshes
 void addRobotBenchCommands(CLI::App& bench);  // cmd_robot.cpp: bench ik (and other robot kernels)
 void addViewCommands(CLI::App& app);          // cmd_view.cpp: view
 void addSolveCommands(CLI::App& app);         // cmd_solve.cpp: solve (paper III-D)

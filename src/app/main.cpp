@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   regrip::app::addPlanCommands(app);
   regrip::app::addSolveCommands(app);
   regrip::app::addRobotCommands(app);
+  regrip::app::addRobotMeshCommands(app);
   regrip::app::addViewCommands(app);
   regrip::app::addBenchCommands(app);
   try {
