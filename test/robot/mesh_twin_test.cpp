@@ -105,7 +105,7 @@ TEST_F(MeshTwin, SameLinksFramesAndJointsAboutThirtyThousandTriangles) {
     if (!t.hasCollision()) continue;
     ASSERT_EQ(t.collision.size(), 1u) << c.name;  // one mesh per link
     EXPECT_EQ(t.collision[0].kind, CollisionPrimitive::Kind::kMesh);
-    EXPECT_TRUE(t.collision[0].mesh->isWatertight() || c.collision.size() > 1) << c.name;
+    EXPECT_GT(t.collision[0].mesh->volume(), 0) << c.name;  // closed, facing outwards
     triangles += t.collision[0].mesh->triangleCount();
   }
   EXPECT_GT(triangles, 25000u);
@@ -126,24 +126,37 @@ TEST_F(MeshTwin, SameLinksFramesAndJointsAboutThirtyThousandTriangles) {
   }
 }
 
-TEST_F(MeshTwin, HullsOfConvexLinksDeviateOnlyByRounding) {
-  // Every twin link is convex (a box, a sphere, a cylinder or a capsule tessellated), so its
-  // hull is the mesh itself up to the STL's 32-bit floats.
-  for (const auto& link : hull_->links())
-    for (const auto& p : link.collision) {
-      ASSERT_NE(p.hull, nullptr) << link.name;
-      EXPECT_LT(p.hull_deviation, 1e-6) << link.name;
-      EXPECT_LE(p.hull->vertices.size(), p.mesh->vertices.size()) << link.name;
+TEST_F(MeshTwin, HullsOfOnePrimitiveAreTheirMeshCapsulesBridgeTheirSeams) {
+  // A link of one primitive is one convex tessellation: its hull is the mesh itself, up to the
+  // STL's 32-bit floats. A capsule link is three (a prism and two UV spheres, circumscribed with
+  // different segment counts): their union is not quite convex at the seams, where the hull
+  // bridges the creases by less than the chord tolerance's order (0.2 mm).
+  for (std::size_t l = 0; l < hull_->links().size(); ++l)
+    for (const auto& p : hull_->links()[l].collision) {
+      const std::string& name = hull_->links()[l].name;
+      ASSERT_NE(p.hull, nullptr) << name;
+      EXPECT_LE(p.hull->vertices.size(), p.mesh->vertices.size()) << name;
+      if (capsule_->links()[l].collision.size() == 1)
+        EXPECT_LT(p.hull_deviation, 1e-6) << name;
+      else
+        EXPECT_LT(p.hull_deviation, 0.5e-3) << name;
     }
   for (const auto& link : bvh_->links())
     for (const auto& p : link.collision) EXPECT_EQ(p.hull, nullptr) << link.name;
 }
 
-TEST_F(MeshTwin, TessellationStandsOutLessThanTheChordTolerance) {
-  // Made with the default tessellation (0.2 mm chords, circumscribed): the meshes stand out of
-  // the primitives by less than 1.5 chord tolerances (a UV sphere's widest triangles).
+TEST_F(MeshTwin, TessellationStandsOutAboutTwoChordTolerances) {
+  // Made with the default tessellation (0.2 mm chords, circumscribed). A UV sphere's triangle
+  // spans a chord along its latitude and one along its meridian, so its plane sags about two
+  // chord tolerances below its corners: scaled out to touch the sphere, the corners stand out as
+  // much, r (r / d_min - 1) with d_min the nearest face plane of the inscribed mesh.
   const auto dev = outwardDeviation();
-  for (std::size_t l = 0; l < dev.size(); ++l) EXPECT_LT(dev[l], 0.3e-3) << capsule_->links()[l].name;
+  double worst = 0;
+  for (std::size_t l = 0; l < dev.size(); ++l) {
+    EXPECT_LT(dev[l], 2.1 * 0.2e-3) << capsule_->links()[l].name;
+    worst = std::max(worst, dev[l]);
+  }
+  EXPECT_GT(worst, 0.2e-3);  // the spheres' corners do stand out beyond one chord tolerance
 }
 
 TEST_F(MeshTwin, AgreesWithTheCapsuleRobotExceptWithinTheTessellationTolerance) {

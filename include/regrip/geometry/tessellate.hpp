@@ -18,8 +18,9 @@ enum class Fit {
 };
 
 struct TessellationParams {
-  /// Largest distance between a curved surface and the chords replacing it, for the inscribed
-  /// fit [m]; the circumscribed fit's vertices stand out by about as much.
+  /// Largest distance between a curved surface and the chords replacing it [m]. A sphere's
+  /// triangles span a chord each way, so their planes sag by up to about twice this: the
+  /// inscribed fit's faces, and the circumscribed fit's vertices stand out, by up to ~2x.
   double chord_tolerance = 2e-4;
   /// Flat faces (box sides, cylinder caps, the cylinder's side along its axis) are split so
   /// that no edge is longer than this [m].
