@@ -101,9 +101,8 @@ Mesh tessellatedBox(const Eigen::Vector3d& size, const TessellationParams& param
   return m;
 }
 
-Mesh tessellatedSphere(double radius, const TessellationParams& params) {
-  const int segments = segmentsForTolerance(radius, params);
-  const int rings = std::max(2, (segments + 1) / 2);  // latitude bands pole to pole
+Mesh uvSphere(double radius, int rings, int segments) {
+  REGRIP_CHECK(radius > 0 && rings >= 2 && segments >= 3, "a UV sphere needs r > 0, 2 rings, 3 segments");
   Mesh m;
   m.vertices.push_back({0, 0, radius});
   for (int i = 1; i < rings; ++i) {
@@ -124,6 +123,13 @@ Mesh tessellatedSphere(double radius, const TessellationParams& params) {
       m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
     }
   for (int j = 0; j < segments; ++j) m.triangles.push_back({south, at(rings - 1, j + 1), at(rings - 1, j)});
+  return m;
+}
+
+Mesh tessellatedSphere(double radius, const TessellationParams& params) {
+  const int segments = segmentsForTolerance(radius, params);
+  const int rings = std::max(2, (segments + 1) / 2);  // latitude bands pole to pole
+  Mesh m = uvSphere(radius, rings, segments);
   if (params.fit == Fit::kCircumscribed) {
     // The polyhedron is convex around the centre: scaling it by r / (its nearest face plane)
     // puts every face plane at distance >= r, so it contains the ball.

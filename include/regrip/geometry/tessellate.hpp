@@ -40,7 +40,12 @@ int segmentsForTolerance(double radius, const TessellationParams& params);
 /// watertight, exact (a box has no curvature, `fit` does not apply).
 Mesh tessellatedBox(const Eigen::Vector3d& size, const TessellationParams& params = {});
 
-/// A UV sphere of radius r at the origin (poles on z), watertight. Circumscribed: the vertices
+/// A UV sphere of radius r at the origin, poles on z: `rings` latitude bands of `segments`
+/// quads (triangles at the poles), every vertex on the sphere (inscribed), watertight.
+Mesh uvSphere(double radius, int rings, int segments);
+
+/// A UV sphere of radius r at the origin (poles on z), watertight, its segments from the chord
+/// tolerance and half as many latitude bands. Circumscribed: the vertices
 /// are scaled out until every triangle's plane is at distance >= r from the centre.
 Mesh tessellatedSphere(double radius, const TessellationParams& params = {});
 

@@ -4,31 +4,13 @@
 #include <cmath>
 
 #include "regrip/geometry/mesh.hpp"
+#include "regrip/geometry/tessellate.hpp"
 
 namespace regrip::robot::detail {
 
 /// A UV sphere of radius r centred at the origin.
 inline geometry::Mesh sphereMesh(double r, int rings = 8, int segments = 12) {
-  geometry::Mesh m;
-  m.vertices.push_back({0, 0, r});
-  for (int i = 1; i < rings; ++i) {
-    const double th = M_PI * i / rings;
-    for (int j = 0; j < segments; ++j) {
-      const double ph = 2 * M_PI * j / segments;
-      m.vertices.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
-    }
-  }
-  m.vertices.push_back({0, 0, -r});
-  const int south = int(m.vertices.size()) - 1;
-  auto at = [&](int ring, int j) { return 1 + (ring - 1) * segments + (j % segments); };
-  for (int j = 0; j < segments; ++j) m.triangles.push_back({0, at(1, j), at(1, j + 1)});
-  for (int i = 1; i < rings - 1; ++i)
-    for (int j = 0; j < segments; ++j) {
-      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-    }
-  for (int j = 0; j < segments; ++j) m.triangles.push_back({south, at(rings - 1, j + 1), at(rings - 1, j)});
-  return m;
+  return geometry::uvSphere(r, rings, segments);
 }
 
 /// A cylinder of radius r and length l along z, centred at the origin.
