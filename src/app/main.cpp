@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   regrip::app::addSolveCommands(app);
   regrip::app::addRobotCommands(app);
   regrip::app::addRobotSetupCommand(app);
+  regrip::app::addRobotMeshCommands(app);
   regrip::app::addViewCommands(app);
   regrip::app::addBenchCommands(app);
   try {

@@ -4,6 +4,7 @@
 
 #include "regrip/core/error.hpp"
 #include "regrip/io/yaml_reader.hpp"
+#include "regrip/robot/mesh_collision.hpp"
 #include "regrip/robot/ros_packages.hpp"
 
 namespace regrip::grasps {
@@ -89,7 +90,7 @@ fs::path resolveRobotFileField(const Reader& field, const fs::path& robot_file_d
 // comes before the file's own package_path.
 namespace {
 RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vector<fs::path>& package_path) {
-  top.onlyKeys({"format", "robot", "urdf", "groups", "srdf", "joint_limits", "package_path", "base_pose"});
+  top.onlyKeys({"format", "robot", "urdf", "groups", "srdf", "joint_limits", "package_path", "mesh_collision", "base_pose"});
   const std::string f = top["format"].string();
   if (f != kRobotFormat)
     top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
@@ -112,6 +113,11 @@ RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vect
     const std::string l = top["joint_limits"].string();
     if (l != "soft" && l != "hard") top["joint_limits"].fail("must be 'soft' or 'hard', not '" + l + "'");
     rf.options.soft_limits = l == "soft";
+  }
+  if (top.has("mesh_collision")) {  // docs/robot.md, "Mesh collision"
+    const auto mode = robot::parseMeshCollision(top["mesh_collision"].string());
+    if (!mode) top["mesh_collision"].fail("must be 'hull' or 'mesh'");
+    rf.options.mesh_collision = *mode;
   }
   return rf;
 }
