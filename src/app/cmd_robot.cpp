@@ -60,6 +60,12 @@ int graspsCheck(const GraspsCheckOptions& o) {
     std::printf("puzzle %s: robot '%s' (%zu links, %d joints, %zu arms), %zu grasps in %s\n", pz.dir.string().c_str(),
                 model.name().c_str(), model.links().size(), model.variableCount(), model.arms().size(),
                 pr.grasps.grasps.size(), pr.grasps.file.string().c_str());
+  if (!o.json)  // it passed, or the set would not have loaded
+    std::printf(
+        "touch check: %zu grasp-arm pairs touching the %s, largest fingertip gap %.2f mm (at most %.2f), "
+        "deepest %.2f mm (at most %.2f)\n",
+        pr.touch.checks.size(), pz.scene.movable.name.c_str(), pr.touch.maxGap() * 1e3,
+        pr.touch.tolerance.max_gap * 1e3, pr.touch.maxDepth() * 1e3, pr.touch.tolerance.max_depth * 1e3);
   int ungraspable = 0;
   for (const auto& problem : pz.problems.problems) {
     const grasps::GraspChecker checker(pr.model, pr.X_WR, pz.worldFor(problem), pr.grasps);
@@ -332,7 +338,9 @@ void addGraspsOption(CLI::App& cmd, std::string& file) {
 
 grasps::PuzzleRobot loadRobotOption(const scene::Puzzle& puzzle, const std::string& robot_file,
                                     const std::string& grasps_file) {
-  grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(puzzle, robot_file);
+  // With --grasps the puzzle's own set is not read (it may not fit the object).
+  grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(
+      puzzle, robot_file, grasps_file.empty() ? grasps::PuzzleGrasps::kLoad : grasps::PuzzleGrasps::kSkip);
   if (!grasps_file.empty()) grasps::useGraspSet(pr, puzzle, grasps_file);
   return pr;
 }

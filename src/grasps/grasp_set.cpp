@@ -1,6 +1,7 @@
 #include "regrip/grasps/grasp_set.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -39,6 +40,12 @@ double readOpening(const Reader& r) {
 
 }  // namespace
 
+void TouchTolerance::validate(const std::string& file) const {
+  if (!(max_gap >= 0) || !std::isfinite(max_gap)) throw InputError(file, "touch.max_gap", "must be a length >= 0 [m]");
+  if (!(max_depth >= 0) || !std::isfinite(max_depth))
+    throw InputError(file, "touch.max_depth", "must be a length >= 0 [m]");
+}
+
 bool Grasp::forArm(const std::string& arm) const {
   return arms.empty() || std::find(arms.begin(), arms.end(), arm) != arms.end();
 }
@@ -66,13 +73,20 @@ std::string GraspSet::hash() const {
 
 GraspSet loadGraspSet(const std::filesystem::path& file) {
   const Reader top = Reader::loadFile(file.string());
-  top.onlyKeys({"format", "object", "grasps"});
+  top.onlyKeys({"format", "object", "touch", "grasps"});
   const std::string f = top["format"].string();
   if (f != kGraspsFormat)
     top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kGraspsFormat + "')");
   GraspSet set;
   set.file = file;
   set.object = top["object"].string();
+  if (top.has("touch")) {
+    const Reader t = top["touch"];
+    t.onlyKeys({"max_gap", "max_depth"});
+    set.touch.max_gap = t.numberOr("max_gap", set.touch.max_gap);
+    set.touch.max_depth = t.numberOr("max_depth", set.touch.max_depth);
+    set.touch.validate(file.string());
+  }
   const Reader list = top["grasps"];
   if (list.size() == 0) list.fail("at least one grasp is needed");
   std::set<std::string> ids;
@@ -113,7 +127,10 @@ void writeGraspSet(const GraspSet& set, const std::filesystem::path& file, const
   std::ostringstream out;
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
-  out << "format: " << kGraspsFormat << "\nobject: " << set.object << "\ngrasps:\n";
+  out << "format: " << kGraspsFormat << "\nobject: " << set.object << "\n";
+  if (set.touch != TouchTolerance{})
+    out << "touch: {max_gap: " << num(set.touch.max_gap) << ", max_depth: " << num(set.touch.max_depth) << "}\n";
+  out << "grasps:\n";
   for (const Grasp& g : set.grasps) {
     const auto& X = g.grasp_pose;
     out << "  - id: " << g.id << "\n";

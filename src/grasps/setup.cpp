@@ -23,7 +23,7 @@ fs::path puzzleRobotFile(const scene::Puzzle& puzzle, const fs::path& robot_file
   return robot_file.empty() ? puzzle.dir / "robot.yaml" : robot_file;
 }
 
-PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_file) {
+PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_file, PuzzleGrasps grasps) {
   PuzzleRobot pr;
   pr.file = puzzleRobotFile(puzzle, robot_file);
   const Reader top = Reader::loadFile(pr.file.string());
@@ -50,7 +50,7 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_f
   if (pr.model->name() != name)
     top["robot"].fail("names robot '" + name + "' but " + urdf.string() + " is robot '" + pr.model->name() + "'");
   pr.X_WR = top["base_pose"].pose();
-  useGraspSet(pr, puzzle, puzzle.dir / "grasps.yaml");
+  if (grasps == PuzzleGrasps::kLoad) useGraspSet(pr, puzzle, puzzle.dir / "grasps.yaml");
   return pr;
 }
 
@@ -60,7 +60,11 @@ void useGraspSet(PuzzleRobot& robot, const scene::Puzzle& puzzle, const std::fil
     throw InputError(set.file.string(), "object",
                      "is '" + set.object + "' but the scene's movable object is '" + puzzle.scene.movable.name + "'");
   validateGraspSet(set, *robot.model);
+  // The fingertips must touch the object at every grasp (docs/robot.md, "The touch check").
+  TouchReport touch = checkTouch(set, *robot.model, puzzle.scene.movable.shape);
+  requireTouch(touch, set, *robot.model);
   robot.grasps = std::move(set);
+  robot.touch = std::move(touch);
 }
 
 }  // namespace regrip::grasps

@@ -34,10 +34,32 @@ struct Grasp {
   bool forArm(const std::string& arm) const;
 };
 
+/// How closely a grasp's fingertips (its arm's touch_links) must meet the object at
+/// the grasp's opening (the touch check, grasps/touch.hpp; docs/robot.md, "The
+/// touch check"). grasps.yaml's optional `touch: {max_gap, max_depth}`.
+struct TouchTolerance {
+  /// Largest separation of a fingertip from the object [m]. A gripper closes until
+  /// its fingers meet the object, so a gap is how far the real grasp differs from
+  /// the modelled one: half a millimetre is a third of the ring's 1.5 mm clearance
+  /// in the card's holes (the scene's motion_resolution is that third too), and
+  /// six times the 0.08 mm by which the 16-sided tube's flats lie inside its circle.
+  double max_gap = 0.0005;
+  /// Deepest a fingertip may sink into the object [m]: how far it must move as the
+  /// gripper opens to be clear. A flat 20 mm finger pad on the ring's inner surface
+  /// (the side grasps, radius 46 mm) sinks at its corners by the sagitta
+  /// 46 - sqrt(46^2 - 10^2) = 1.1 mm; 1.5 mm admits that, and refuses a finger
+  /// deeper than the ring's clearance in the holes.
+  double max_depth = 0.0015;
+  /// @throws InputError (field "touch.max_gap" or "touch.max_depth") unless both are >= 0 and finite.
+  void validate(const std::string& file = "") const;
+  bool operator==(const TouchTolerance&) const = default;
+};
+
 struct GraspSet {
   std::filesystem::path file;
   std::string object;  ///< name of the object the set is for (the scene's movable object)
   std::vector<Grasp> grasps;
+  TouchTolerance touch;  ///< not part of hash(): it decides whether a set loads, not its zones
 
   /// Indices of the grasps for `arm`, in file order.
   std::vector<int> forArm(const std::string& arm) const;
