@@ -5,9 +5,12 @@
 #include "regrip/grasps/touch.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <tuple>
 #include <fstream>
 
 #include "fixture.hpp"
@@ -144,6 +147,13 @@ class TouchFiles : public ::testing::Test {
     replace("robot.yaml", "../../robots", (test::repoData() / "robots").string());
   }
   void TearDown() override { fs::remove_all(dir_); }
+  /// Runs regrip with `args`; its exit status and output.
+  std::pair<int, std::string> run(const std::string& args) {
+    const fs::path out = dir_ / "out.txt";
+    const int rc = std::system((std::string(REGRIP_BINARY) + " " + args + " > " + out.string() + " 2>&1").c_str());
+    std::ifstream in(out);
+    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, std::string((std::istreambuf_iterator<char>(in)), {})};
+  }
   void replace(const std::string& file, const std::string& from, const std::string& to) {
     std::ifstream in(dir_ / file);
     std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -169,6 +179,26 @@ TEST_F(TouchFiles, ThePuzzleWithABiggerRingRefusesItsGraspSetAtLoad) {
   // The tolerance in the file: loose enough, the same set loads.
   replace("grasps.yaml", "object: ring\n", "object: ring\ntouch: {max_gap: 0.02, max_depth: 0.02}\n");
   EXPECT_NO_THROW((void)loadPuzzleRobot(scene::loadPuzzle(dir_)));
+}
+
+TEST_F(TouchFiles, TheCliPrintsTheCheckAndRefusesASetThatDoesNotFitWithStatus2) {
+  auto [rc, out] = run("grasps check --puzzle " + dir_.string());
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("touch check: 48 grasp-arm pairs touching the ring"), std::string::npos) << out;
+  // grasps generate writes a set that loads (the puzzle's own set is not read).
+  const fs::path g = dir_ / "generated.yaml";
+  std::tie(rc, out) = run("grasps generate --puzzle " + dir_.string() + " --count 6 -o " + g.string());
+  EXPECT_EQ(rc, 0) << out;
+  PuzzleRobot robot = test::Bundled::get().robot;
+  EXPECT_NO_THROW(useGraspSet(robot, test::Bundled::get().puzzle, g));
+  EXPECT_EQ(robot.grasps.grasps.size(), 6u);
+  replace("scene.yaml", "major_radius: 0.05", "major_radius: 0.06");
+  std::tie(rc, out) = run("grasps check --puzzle " + dir_.string());
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_NE(out.find("side_025"), std::string::npos) << out;
+  std::tie(rc, out) = run("grasps generate --puzzle " + dir_.string() + " --object nothing -o " + g.string());
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_NE(out.find("--object"), std::string::npos) << out;
 }
 
 TEST_F(TouchFiles, ANegativeToleranceIsAnError) {
