@@ -90,7 +90,8 @@ fs::path resolveRobotFileField(const Reader& field, const fs::path& robot_file_d
 // comes before the file's own package_path.
 namespace {
 RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vector<fs::path>& package_path) {
-  top.onlyKeys({"format", "robot", "urdf", "groups", "srdf", "joint_limits", "package_path", "mesh_collision", "base_pose"});
+  top.onlyKeys(
+      {"format", "robot", "urdf", "groups", "srdf", "joint_limits", "package_path", "mesh_collision", "base_pose"});
   const std::string f = top["format"].string();
   if (f != kRobotFormat)
     top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
@@ -128,7 +129,7 @@ RobotFiles readRobotFiles(const fs::path& robot_file, const std::vector<fs::path
 }
 
 PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_file,
-                            const std::vector<fs::path>& package_path) {
+                            const std::vector<fs::path>& package_path, PuzzleGrasps grasps) {
   PuzzleRobot pr;
   pr.file = puzzleRobotFile(puzzle, robot_file);
   const Reader top = Reader::loadFile(pr.file.string());
@@ -141,7 +142,7 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_f
   if (pr.model->name() != name)
     top["robot"].fail("names robot '" + name + "' but " + rf.urdf.string() + " is robot '" + pr.model->name() + "'");
   pr.X_WR = top["base_pose"].pose();
-  useGraspSet(pr, puzzle, puzzle.dir / "grasps.yaml");
+  if (grasps == PuzzleGrasps::kLoad) useGraspSet(pr, puzzle, puzzle.dir / "grasps.yaml");
   return pr;
 }
 
@@ -151,7 +152,11 @@ void useGraspSet(PuzzleRobot& robot, const scene::Puzzle& puzzle, const std::fil
     throw InputError(set.file.string(), "object",
                      "is '" + set.object + "' but the scene's movable object is '" + puzzle.scene.movable.name + "'");
   validateGraspSet(set, *robot.model);
+  // The fingertips must touch the object at every grasp (docs/robot.md, "The touch check").
+  TouchReport touch = checkTouch(set, *robot.model, puzzle.scene.movable.shape);
+  requireTouch(touch, set, *robot.model);
   robot.grasps = std::move(set);
+  robot.touch = std::move(touch);
 }
 
 }  // namespace regrip::grasps

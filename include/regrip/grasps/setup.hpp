@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "regrip/grasps/grasp_set.hpp"
+#include "regrip/grasps/touch.hpp"
 #include "regrip/io/yaml_reader.hpp"
 #include "regrip/robot/model.hpp"
 #include "regrip/scene/scene.hpp"
@@ -18,13 +19,20 @@ struct PuzzleRobot {
   std::shared_ptr<const robot::RobotModel> model;
   Configuration X_WR;  ///< the robot's root link in the world (the fixed object's frame)
   GraspSet grasps;
+  TouchReport touch;  ///< the touch check of `grasps` against the scene's movable object (it passed)
 };
+
+/// Whether loadPuzzleRobot reads <puzzle dir>/grasps.yaml: kSkip for a caller that
+/// brings its own set (useGraspSet) or makes one (`grasps generate`), so the
+/// puzzle's own set need neither exist nor fit.
+enum class PuzzleGrasps { kLoad, kSkip };
 
 /// Reads the robot file (empty: <puzzle dir>/robot.yaml, the puzzle's own
 /// placement), the robot it names and <puzzle dir>/grasps.yaml, and checks them
 /// against each other and against the scene (robot name, object). Paths in the
 /// robot file are relative to its own directory or package:// URIs; without
-/// `urdf:` the robot is found by name on robotSearchPath. Another robot file places the
+/// `urdf:` the robot is found by name on robotSearchPath. The grasp set must pass the
+/// touch check (grasps/touch.hpp) against the scene's movable object. Another robot file places the
 /// same or another robot elsewhere (data/puzzles/ring_card/robot_far.yaml;
 /// docs/robot.md, "Placements").
 /// `package_path`: directories holding ROS packages (`--package-path`), searched
@@ -32,7 +40,8 @@ struct PuzzleRobot {
 /// (robot::LoadOptions::package_path; docs/robot.md, "URDF support").
 /// @throws InputError naming the file and the field (a missing file too).
 PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {},
-                            const std::vector<std::filesystem::path>& package_path = {});
+                            const std::vector<std::filesystem::path>& package_path = {},
+                            PuzzleGrasps grasps = PuzzleGrasps::kLoad);
 
 /// What a robot file names, read without a puzzle: the robot's name, its URDF,
 /// groups file and the load options (SRDF `srdf`, `joint_limits: soft|hard`,
@@ -50,8 +59,9 @@ RobotFiles readRobotFiles(const std::filesystem::path& robot_file,
 std::filesystem::path puzzleRobotFile(const scene::Puzzle& puzzle, const std::filesystem::path& robot_file = {});
 
 /// Gives `robot` the grasp set in `file` instead of its own (`--grasps FILE`),
-/// checked as loadPuzzleRobot checks <puzzle dir>/grasps.yaml.
-/// @throws InputError naming the file and the field.
+/// checked as loadPuzzleRobot checks <puzzle dir>/grasps.yaml, the touch check included.
+/// @throws InputError naming the file and the field (for a grasp that does not fit
+/// the object: its index, id, arm and the measured gap or depth).
 void useGraspSet(PuzzleRobot& robot, const scene::Puzzle& puzzle, const std::filesystem::path& file);
 
 /// The bundled robots' directory: $REGRIP_DATA_DIR/robots, else the data/robots
