@@ -10,8 +10,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <tuple>
 #include <fstream>
+#include <tuple>
 
 #include "fixture.hpp"
 #include "regrip/core/error.hpp"
@@ -144,7 +144,7 @@ class TouchFiles : public ::testing::Test {
     fs::create_directories(dir_);
     for (const char* f : {"scene.yaml", "problems.yaml", "robot.yaml", "grasps.yaml"})
       fs::copy_file(test::repoData() / "puzzles" / "ring_card" / f, dir_ / f);
-    replace("robot.yaml", "../../robots", (test::repoData() / "robots").string());
+    // robot.yaml names the robot alone: found in the bundled robots (docs/robot.md, "Finding the robot").
   }
   void TearDown() override { fs::remove_all(dir_); }
   /// Runs regrip with `args`; its exit status and output.

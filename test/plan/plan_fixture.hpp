@@ -188,8 +188,11 @@ class PlanBuilder {
 struct BuildOptions {
   double approach_drop = 0;  ///< [m]: the left gripper's approach lowered by this much (into the stand)
   double right_drop = 0;     ///< [m]: the right gripper's approach lowered by this much (onto the box)
-  bool swing_out = true;     ///< the left arm swings out before parking (else it sweeps into the right palm)
-  bool strict = true;        ///< fail the test on any IK failure
+  /// [m]: the right gripper's grasp moved this far along the left tool's approach axis,
+  /// away from the left palm (whose side face the right palm's is flush with otherwise).
+  double right_away = 0;
+  bool swing_out = true;  ///< the left arm swings out before parking (else it sweeps into the right palm)
+  bool strict = true;     ///< fail the test on any IK failure
 };
 
 /// The hand-off plan described at the top of this file.
@@ -215,9 +218,14 @@ inline Plan buildHandoffPlan(const BuildOptions& o = {}) {
   // Right: open, transit above, approach down, close: both hold.
   const int handoff_first = b.last();
   Configuration X_grasp_R = b.object() * b.graspPose("top");
+  // The transit ends at the valid plan's pre-grasp whatever the drop: only the
+  // straight approach goes lower. (A joint-space transit to a lower pre-grasp
+  // sweeps the arm elsewhere, into whatever its IK solution passes.)
+  const Configuration X_pre_R = pre(X_grasp_R, 0.08);
   X_grasp_R.p.z() -= o.right_drop;
+  X_grasp_R.p += o.right_away * ((b.object() * b.graspPose("side")).q * Eigen::Vector3d::UnitX());
   b.gripper(SL::kTransit, R, 0.06);
-  b.jointMove(SL::kTransit, R, b.ik(R, pre(X_grasp_R, 0.08)));
+  b.jointMove(SL::kTransit, R, b.ik(R, X_pre_R));
   b.toolMove(SL::kApproach, R, X_grasp_R);
   b.gripper(SL::kGrasp, R, 0.03, "top");
   // Left lets go, retreats and parks.

@@ -59,7 +59,10 @@ TEST(ValidatePlan, APalmLoweredOntoTheHeldBoxIsARobotObjectCollision) {
   // Lowered by 4 cm, the right palm's front face (45 mm behind the tool, which is
   // meant to be at the box's centre) reaches 5 mm below the box's top face; the open
   // fingers (+-3..4 cm along x) pass beside the 3 cm box.
-  const Plan p = buildHandoffPlan({.right_drop = 0.04, .strict = false});
+  // Moved 1 cm away from the left palm: the two palms' side faces would be flush (both
+  // 45 mm from the box's centre), and which of palm-palm or palm-box is met first then
+  // turns on IK's last micrometres.
+  const Plan p = buildHandoffPlan({.right_drop = 0.04, .right_away = 0.01, .strict = false});
   const ValidationReport r = check(p);
   ASSERT_FALSE(r.valid);
   EXPECT_EQ(r.kind, ViolationKind::kRobotObject) << r.str();

@@ -231,7 +231,7 @@ TEST_F(MeshTwin, TheBundledMeshesAreWhatTheGeneratorWrites) {
   fs::remove_all(out);
   MeshTwinParams params;
   params.groups = test::pr2Groups();
-  params.package = "pr2_twin";
+  params.package = "regrip_pr2_twin_description";  // package.xml's name, not the folder's
   const auto r = writeMeshTwin(test::pr2Urdf(), out, params);
   ASSERT_FALSE(r.meshes.empty());
   for (const auto& m : r.meshes) {

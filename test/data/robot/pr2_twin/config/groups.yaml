@@ -3,6 +3,8 @@
 # gripper, and a home configuration where the arm waits while the other one works.
 format: regrip-groups/1
 robot: pr2_arms
+# The twin's torso lift is prismatic (urdf/pr2_arms.urdf): held where pr2_arms fixes it.
+held_joints: {torso_lift_joint: 0.15}
 arms:
   - name: left
     base_link: torso_lift_link
