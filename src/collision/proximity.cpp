@@ -5,18 +5,14 @@
 
 #include <algorithm>
 
+#include "detail/fcl_transform.hpp"
 #include "regrip/collision/world.hpp"
 
 namespace regrip::collision {
 
 namespace {
 
-fcl::Transform3d toFcl(const Configuration& X) {
-  fcl::Transform3d T = fcl::Transform3d::Identity();
-  T.linear() = X.q.toRotationMatrix();
-  T.translation() = X.p;
-  return T;
-}
+using detail::toFcl;
 
 // Enough contacts for every triangle a gripper finger can cross on a dense mesh.
 constexpr std::size_t kMaxContacts = 100000;

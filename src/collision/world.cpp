@@ -6,6 +6,7 @@
 
 #include <deque>
 
+#include "detail/fcl_transform.hpp"
 #include "regrip/core/error.hpp"
 #include "regrip/core/interpolation.hpp"
 
@@ -13,12 +14,7 @@ namespace regrip::collision {
 
 namespace {
 
-fcl::Transform3d toFcl(const Configuration& X) {
-  fcl::Transform3d T = fcl::Transform3d::Identity();
-  T.linear() = X.q.toRotationMatrix();
-  T.translation() = X.p;
-  return T;
-}
+using detail::toFcl;
 
 }  // namespace
 
