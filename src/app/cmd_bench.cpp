@@ -36,13 +36,6 @@ struct BenchOmplOptions {
   std::string records;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 /// The problems a bench runs: those named by --problem, else all of the puzzle's
 /// (a puzzle of its own needs no --problem).
 std::vector<std::string> problemsOrAll(const scene::Puzzle& pz, const std::vector<std::string>& named) {
@@ -469,6 +462,13 @@ void benchObject(const BenchObjectOptions& o) {
 
 }  // namespace
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 void addBenchCommands(CLI::App& app) {
   auto* b = app.add_subcommand("bench", "benchmarks (timings live here, never in tests)");
   b->require_subcommand(1);
@@ -514,6 +514,7 @@ void addBenchCommands(CLI::App& app) {
   obj->callback([] { benchObject(ob); });
   addRobotBenchCommands(*b);
   addSolveBenchCommands(*b);
+  addGrowthBenchCommand(*b);
 }
 
 }  // namespace regrip::app

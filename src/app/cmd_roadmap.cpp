@@ -1,5 +1,6 @@
 // regrip roadmap build | info | costs
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -18,8 +19,10 @@ namespace {
 
 struct BuildOptions {
   std::string puzzle, queries, store, sampler = "gaussian";
-  bool no_queries = false;
+  bool no_queries = false, problems = false;
   int random = 0;
+  double time_s = 0;
+  std::string narrow_passage;  // empty: relaxation with --problems, else none
   std::uint64_t seed = 1;
   roadmap::GrowParams grow;
 };
@@ -32,6 +35,7 @@ void printRoadmapLine(const roadmap::Graph& g) {
 int build(const BuildOptions& o) {
   o.grow.validate();
   if (o.random < 0) throw InputError("", "--random", "must be >= 0");
+  if (!(o.time_s >= 0) || !std::isfinite(o.time_s)) throw InputError("", "--time", "must be a number of seconds >= 0");
   const auto dir = puzzleDirOrDefault(o.puzzle);
   const scene::Puzzle pz = scene::loadPuzzle(dir);
   roadmap::GrowQueries queries;
@@ -41,7 +45,25 @@ int build(const BuildOptions& o) {
   if (!o.no_queries && (!o.queries.empty() || std::filesystem::exists(queries.file)))
     queries.chains = scene::loadQueries(queries.file);
   const auto world = pz.scene.world();
-  queries.validate(world);  // the operator's keyframes, before touching the store
+  roadmap::GrowParams grow = o.grow;
+  if (o.problems) {
+    // Growth from the puzzle alone (docs/roadmap.md, "Growth without an operator"):
+    // each problem's start and goal is a query, in its own world, round after round
+    // until every one is joined or --time is up.
+    for (const auto& p : pz.problems.problems) {
+      roadmap::ProblemQuery q{p.name, p.start, p.goal, nullptr};
+      if (!p.obstacles.empty()) q.world = std::make_shared<const collision::CollisionWorld>(pz.worldFor(p));
+      queries.problems.push_back(std::move(q));
+    }
+    queries.file = pz.problems.file.string();
+    queries.problem_rounds = o.time_s > 0 ? 1'000'000 : 1;
+  }
+  queries.time_s = o.time_s;
+  grow.narrow_passage = roadmap::narrowPassageFromName(
+      o.narrow_passage.empty() ? (o.problems ? "relaxation" : "none") : o.narrow_passage, "--narrow-passage");
+  if (o.time_s > 0 && o.grow.planner_time_s == roadmap::GrowParams{}.planner_time_s)
+    grow.planner_time_s = o.time_s;  // --time bounds the session; each planner call may use what is left
+  queries.validate(world);           // the operator's keyframes and the problems, before touching the store
 
   roadmap::RoadmapStore store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), true);
   roadmap::Graph graph = store.loadGraph(world.metric());
@@ -49,11 +71,15 @@ int build(const BuildOptions& o) {
   InterruptGuard guard;
   const double previous = std::stod(store.metadata("build_seconds", "0"));
   const auto t0 = std::chrono::steady_clock::now();
-  std::fprintf(stderr, "growing %s from %d vertices: %d operator queries, %d random (%s sampler), seed %llu\n",
-               o.store.c_str(), graph.vertexCount(), queries.count() - o.random, o.random, o.sampler.c_str(),
-               static_cast<unsigned long long>(o.seed));
+  std::fprintf(stderr,
+               "growing %s from %d vertices: %d operator queries, %zu problems, %d random (%s sampler), "
+               "narrow passages: %s, seed %llu%s\n",
+               o.store.c_str(), graph.vertexCount(), queries.count() - o.random - int(queries.problems.size()),
+               queries.problems.size(), o.random, o.sampler.c_str(), roadmap::toString(grow.narrow_passage),
+               static_cast<unsigned long long>(o.seed),
+               o.time_s > 0 ? (", at most " + std::to_string(int(o.time_s)) + " s").c_str() : "");
 
-  const roadmap::GrowParams gp = o.grow.resolved(pz.scene.metric_length);  // as recorded: the radius used
+  const roadmap::GrowParams gp = grow.resolved(pz.scene.metric_length);  // as recorded: the radius used
   auto commit = [&](const roadmap::Graph& g, const roadmap::GrowStep& step) {
     const double total = previous + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     nlohmann::json params{{"radius", *gp.radius},
@@ -61,20 +87,32 @@ int build(const BuildOptions& o) {
                           {"max_near", gp.max_near},
                           {"planner", gp.planner},
                           {"planner_time_s", gp.planner_time_s},
-                          {"planner_check_budget", gp.planner_check_budget}};
+                          {"planner_check_budget", gp.planner_check_budget},
+                          {"narrow_passage", roadmap::toString(gp.narrow_passage)}};
     store.saveGraph(g, {{"scene_name", pz.scene.name},
                         {"build_params", params.dump()},
                         {"seed", std::to_string(o.seed)},
                         {"build_seconds", std::to_string(total)},
                         {"sampler", o.sampler}});
     const auto& r = step.result;
-    std::fprintf(stderr, "[%3d/%3d] %-28s %-17s +%d v +%d e (%.2f s)", step.index, step.total, step.label.c_str(),
+    std::fprintf(stderr, "[%3d/%3d] %-28s %-17s +%d v +%d e (%.2f s", step.index, step.total, step.label.c_str(),
                  r.how.c_str(), r.vertices_added, r.edges_added, r.seconds);
+    if (r.relaxation) std::fprintf(stderr, ", %s, %d local repairs", roadmap::toString(*r.relaxation), r.repairs);
+    std::fprintf(stderr, ")");
     printRoadmapLine(g);
   };
   const auto session = roadmap::growRoadmap(world, gp, graph, queries, commit, &InterruptGuard::flag());
   if (session.status == roadmap::GrowSessionStatus::kSamplerExhausted)
     std::fprintf(stderr, "sampler found no valid configuration; stopping random growth\n");
+  if (o.problems) {
+    std::string joined, unjoined;
+    for (const auto& n : session.joined) joined += " " + n;
+    for (const auto& n : session.unjoined) unjoined += " " + n;
+    std::fprintf(stderr, "problems joined:%s%s%s\n", joined.empty() ? " none" : joined.c_str(),
+                 unjoined.empty() ? "" : "; not joined:", unjoined.c_str());
+  }
+  if (session.status == roadmap::GrowSessionStatus::kTimeUp)
+    std::fprintf(stderr, "--time %.0f s reached after %.1f s\n", o.time_s, session.seconds);
   if (session.status == roadmap::GrowSessionStatus::kCancelled) {
     std::fprintf(stderr, "interrupted: %s keeps the roadmap of the last completed query (%d of %d)\n", o.store.c_str(),
                  session.done, session.total);
@@ -83,7 +121,7 @@ int build(const BuildOptions& o) {
   std::printf("roadmap %s: %d vertices, %d edges, %d components (%.1f s of growth in all)\n", o.store.c_str(),
               graph.vertexCount(), graph.edgeCount(), graph.componentCount(),
               std::stod(store.metadata("build_seconds", "0")));
-  return 0;
+  return session.unjoined.empty() ? 0 : 1;  // with --problems: 1 when the roadmap does not join them all
 }
 
 nlohmann::json costsJson(const roadmap::LearnedCosts& costs) {
@@ -170,6 +208,13 @@ void addRoadmapCommands(CLI::App& app) {
   addPuzzleOption(*b, o.puzzle);
   b->add_option("--queries", o.queries, "operator queries file (default: the puzzle's queries.yaml)");
   b->add_flag("--no-queries", o.no_queries, "use no operator queries (automatic growth only)");
+  b->add_flag("--problems", o.problems,
+              "grow from the puzzle's problems: their starts and goals are the queries, each in its own world")
+      ->capture_default_str();
+  b->add_option("--time", o.time_s, "wall-time limit of the growth [s]; with --problems, rounds until all join")
+      ->capture_default_str();
+  b->add_option("--narrow-passage", o.narrow_passage,
+                "RunPlanner's narrow-passage method: none or relaxation (default: relaxation with --problems)");
   b->add_option("--random", o.random, "random queries between sampled valid configurations")->capture_default_str();
   b->add_option("--sampler", o.sampler, "sampler for random queries: uniform, gaussian, bridge")->capture_default_str();
   b->add_option("--seed", o.seed, "seed")->capture_default_str();

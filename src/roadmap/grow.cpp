@@ -12,6 +12,14 @@
 
 namespace regrip::roadmap {
 
+const char* toString(NarrowPassage n) { return n == NarrowPassage::kRelaxation ? "relaxation" : "none"; }
+
+NarrowPassage narrowPassageFromName(const std::string& name, const std::string& field) {
+  if (name == "none") return NarrowPassage::kNone;
+  if (name == "relaxation") return NarrowPassage::kRelaxation;
+  throw InputError("", field, "unknown narrow-passage method '" + name + "' (known: none, relaxation)");
+}
+
 void GrowParams::validate() const {
   auto pos = [](double v, const char* f) {
     if (!(v > 0) || !std::isfinite(v)) throw InputError("", f, "must be a positive number");
@@ -21,6 +29,7 @@ void GrowParams::validate() const {
   pos(planner_time_s, "planner_time_s");
   if (cycle_factor < 1) throw InputError("", "cycle_factor", "must be at least 1");
   if (max_near < 1) throw InputError("", "max_near", "must be at least 1");
+  if (narrow_passage == NarrowPassage::kRelaxation) relaxation.validate();
 }
 
 GrowParams GrowParams::resolved(double metric_length) const {
@@ -32,6 +41,15 @@ GrowParams GrowParams::resolved(double metric_length) const {
 RoadmapGrower::RoadmapGrower(const collision::CollisionWorld& world, GrowParams params)
     : world_(world), params_(params.resolved(world.metric().L())) {
   params_.validate();
+  params_.relaxation.planner = params_.planner;
+}
+
+RoadmapGrower::~RoadmapGrower() = default;
+
+const RelaxationLadder& RoadmapGrower::ladder(const collision::CollisionWorld& w) {
+  auto& l = ladders_[&w];
+  if (!l) l = std::make_unique<RelaxationLadder>(w, params_.relaxation);
+  return *l;
 }
 
 std::optional<VertexId> RoadmapGrower::existing(const Graph& graph, const Configuration& q) const {
@@ -80,7 +98,9 @@ bool RoadmapGrower::usefulCycle(const Graph& graph, const Configuration& q) cons
   return !r.found;  // no roadmap path within K times the detour through q
 }
 
-double RoadmapGrower::roadmapDistance(const Graph& graph, const Configuration& a, const Configuration& b) const {
+double RoadmapGrower::roadmapDistance(const Graph& graph, const Configuration& a, const Configuration& b,
+                                      const collision::CollisionWorld* problem_world) const {
+  const collision::CollisionWorld& w = problem_world ? *problem_world : world_;
   // a and b join the roadmap (as extra search vertices) through the near vertices
   // they see; the shortest path between them is then an ordinary A* query.
   SearchGraph sg{graph, {a, b}, {}};
@@ -93,23 +113,43 @@ double RoadmapGrower::roadmapDistance(const Graph& graph, const Configuration& a
     std::vector<VertexId> near = graph.near(X, *params_.radius);
     if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
     for (VertexId n : near)
-      if (world_.isMotionValid(X, graph.vertex(n)))
-        sg.extra_edges.push_back({self, n, graph.metric()(X, graph.vertex(n))});
+      if (w.isMotionValid(X, graph.vertex(n))) sg.extra_edges.push_back({self, n, graph.metric()(X, graph.vertex(n))});
   }
+  if (!problem_world) {
+    const auto r = astar(
+        sg, A, B, [](int, VertexId, VertexId, double len) { return len; }, [](VertexId) { return true; });
+    return r.found ? r.cost : std::numeric_limits<double>::infinity();
+  }
+  // In a problem's world a roadmap vertex or edge may be blocked by its obstacles:
+  // checked as the search reaches it, once each.
+  std::map<int, bool> edge_ok;
+  std::map<VertexId, bool> vertex_ok;
   const auto r = astar(
-      sg, A, B, [](int, VertexId, VertexId, double len) { return len; }, [](VertexId) { return true; });
+      sg, A, B,
+      [&](int e, VertexId from, VertexId to, double len) {
+        if (e < 0) return len;  // the query's own edges, checked above
+        auto [it, fresh] = edge_ok.try_emplace(e, false);
+        if (fresh) it->second = w.isMotionValid(sg.position(from), sg.position(to));
+        return it->second ? len : std::numeric_limits<double>::infinity();
+      },
+      [&](VertexId v) {
+        if (v >= graph.vertexCount()) return true;
+        auto [it, fresh] = vertex_ok.try_emplace(v, false);
+        if (fresh) it->second = w.isValid(graph.vertex(v));
+        return it->second;
+      });
   return r.found ? r.cost : std::numeric_limits<double>::infinity();
 }
 
 void RoadmapGrower::addSparse(Graph& graph, VertexId a, VertexId b, const std::vector<Configuration>& path,
-                              GrowResult& r) const {
+                              GrowResult& r, const collision::CollisionWorld& w) const {
   VertexId anchor = a;
   std::size_t i = 0;
   while (true) {
     // Farthest state reachable from the anchor in a straight line, scanning forward.
     std::size_t j = i + 1;
-    while (j + 1 < path.size() && world_.isMotionValid(graph.vertex(anchor), path[j + 1])) ++j;
-    if (j + 1 >= path.size() && world_.isMotionValid(graph.vertex(anchor), graph.vertex(b))) {
+    while (j + 1 < path.size() && w.isMotionValid(graph.vertex(anchor), path[j + 1])) ++j;
+    if (j + 1 >= path.size() && w.isMotionValid(graph.vertex(anchor), graph.vertex(b))) {
       if (anchor != b) {
         graph.addEdge(anchor, b);
         ++r.edges_added;
@@ -127,7 +167,7 @@ void RoadmapGrower::addSparse(Graph& graph, VertexId a, VertexId b, const std::v
     std::vector<VertexId> near = graph.near(path[j], *params_.radius);
     if (int(near.size()) > params_.max_near) near.resize(params_.max_near);
     for (VertexId n : near)
-      if (n != v && comp[n] != comp[v] && world_.isMotionValid(path[j], graph.vertex(n))) {
+      if (n != v && comp[n] != comp[v] && w.isMotionValid(path[j], graph.vertex(n))) {
         graph.addEdge(v, n);
         ++r.edges_added;
       }
@@ -137,7 +177,9 @@ void RoadmapGrower::addSparse(Graph& graph, VertexId a, VertexId b, const std::v
 }
 
 GrowResult RoadmapGrower::grow(Graph& graph, const Configuration& qs, const Configuration& qg,
-                               const std::atomic<bool>* cancel) {
+                               const std::atomic<bool>* cancel, const collision::CollisionWorld* problem_world,
+                               double time_s) {
+  const collision::CollisionWorld& pw = problem_world ? *problem_world : world_;
   const auto t0 = std::chrono::steady_clock::now();
   GrowResult r;
   auto finish = [&](const char* how) {
@@ -145,7 +187,7 @@ GrowResult RoadmapGrower::grow(Graph& graph, const Configuration& qs, const Conf
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
-  if (!world_.isValid(qs) || !world_.isValid(qg)) return finish("invalid endpoint");
+  if (!pw.isValid(qs) || !pw.isValid(qg)) return finish("invalid endpoint");
 
   // Step 1-2: near sets, their components, the visibility and useful-cycle rules.
   auto limitedNear = [&](const Configuration& q) {
@@ -172,10 +214,10 @@ GrowResult RoadmapGrower::grow(Graph& graph, const Configuration& qs, const Conf
   // itself: when the roadmap's path q_start -> q_goal is longer than K times the
   // straight motion and that motion is valid, the edge is worth adding (so an
   // operator's alternative route survives next to the first one).
-  const double detour = roadmapDistance(graph, qs, qg);
+  const double detour = roadmapDistance(graph, qs, qg, problem_world);
   if (detour < std::numeric_limits<double>::infinity()) {
     r.connected = true;
-    if (detour <= params_.cycle_factor * graph.metric()(qs, qg) || !world_.isMotionValid(qs, qg)) {
+    if (detour <= params_.cycle_factor * graph.metric()(qs, qg) || !pw.isMotionValid(qs, qg)) {
       r.vertices_added = graph.vertexCount() - v0;
       return finish("already connected");
     }
@@ -191,20 +233,32 @@ GrowResult RoadmapGrower::grow(Graph& graph, const Configuration& qs, const Conf
   if (!vs) vs = addConnected(graph, qs, r.edges_added);
   if (!vg) vg = addConnected(graph, qg, r.edges_added);
   r.vertices_added = graph.vertexCount() - v0;
-  if (world_.isMotionValid(qs, qg)) {
+  if (pw.isMotionValid(qs, qg)) {
     graph.addEdge(*vs, *vg);
     ++r.edges_added;
     r.connected = true;
     return finish("straight edge");
   }
-  const OmplRun run =
-      runOmplPlanner(world_, qs, qg, params_.planner, params_.planner_time_s, params_.planner_check_budget, cancel);
-  ++runs_;
-  if (!run.solved) return finish("planner failed");
-  addSparse(graph, *vs, *vg, run.path, r);
+  const double guard = time_s > 0 ? std::min(time_s, params_.planner_time_s) : params_.planner_time_s;
+  std::vector<Configuration> path;
+  if (params_.narrow_passage == NarrowPassage::kRelaxation) {
+    const RelaxationRun run = ladder(pw).plan(qs, qg, guard, cancel);
+    ++runs_;
+    r.relaxation = run.status;
+    r.repairs = run.repairs;
+    r.relaxation_level = run.level;
+    if (!run.solved()) return finish("relaxation failed");
+    path = run.path;
+  } else {
+    const OmplRun run = runOmplPlanner(pw, qs, qg, params_.planner, guard, params_.planner_check_budget, cancel);
+    ++runs_;
+    if (!run.solved) return finish("planner failed");
+    path = run.path;
+  }
+  addSparse(graph, *vs, *vg, path, r, pw);
   r.vertices_added = graph.vertexCount() - v0;
   r.connected = true;
-  return finish("planner");
+  return finish(params_.narrow_passage == NarrowPassage::kRelaxation ? "relaxation" : "planner");
 }
 
 }  // namespace regrip::roadmap

@@ -8,6 +8,8 @@
 #include <ompl/util/Console.h>
 
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 
 #include "regrip/core/interpolation.hpp"
 #include "regrip/ompl_support/termination.hpp"
@@ -88,6 +90,14 @@ void toState(const Configuration& X, ob::State* state) {
 OmplRun runOmplPlanner(const collision::CollisionWorld& world, const Configuration& start, const Configuration& goal,
                        const std::string& planner, double time_budget_s, std::uint64_t check_budget,
                        const std::atomic<bool>* cancel) {
+  return runOmplPlanner(
+      world, start, goal,
+      OmplRunOptions{.planner = planner, .time_s = time_budget_s, .checks = check_budget, .cancel = cancel});
+}
+
+OmplRun runOmplPlanner(const collision::CollisionWorld& world, const Configuration& start, const Configuration& goal,
+                       const OmplRunOptions& options) {
+  const std::string& planner = options.planner;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   auto si = makeSpaceInformation(world);
   og::SimpleSetup ss(si);
@@ -96,12 +106,17 @@ OmplRun runOmplPlanner(const collision::CollisionWorld& world, const Configurati
   toState(goal, g.get());
   ss.setStartAndGoalStates(s, g);
   ss.setPlanner(ompl_support::makePlanner(si, planner));
+  if (options.range > 0 && ss.getPlanner()->params().hasParam("range")) {
+    std::ostringstream range;  // all digits: a puzzle in kilometres or microns keeps its range
+    range << std::setprecision(17) << options.range;
+    ss.getPlanner()->params().setParam("range", range.str());
+  }
   ss.setup();
   const auto t0 = std::chrono::steady_clock::now();
-  const ompl_support::Termination termination({.time_s = time_budget_s,
-                                               .checks = check_budget,
+  const ompl_support::Termination termination({.time_s = options.time_s,
+                                               .checks = options.checks,
                                                .counter = [&world] { return world.stateChecks(); },
-                                               .cancel = cancel});
+                                               .cancel = options.cancel});
   const ob::PlannerStatus status = ss.solve(termination.condition());
   OmplRun run;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -353,3 +353,57 @@ TEST_F(Cli, InterruptedBuildStopsCleanly) {
 }
 
 }  // namespace
+
+namespace {
+
+// Growth without an operator (docs/roadmap.md, "Growth without an operator"):
+// bad options name themselves; Ctrl-C during a relaxation planner call stops the
+// build with the last completed problem stored; a second run resumes from it.
+TEST_F(Cli, ProblemGrowthBadOptionsAreExitTwoNamingTheOption) {
+  const std::string store = (dir_ / "p.db").string();
+  const auto np = run("roadmap build --no-queries --problems --narrow-passage retraction --store " + store);
+  EXPECT_EQ(np.status, 2);
+  EXPECT_NE(np.out.find("--narrow-passage"), std::string::npos) << np.out;
+  const auto t = run("roadmap build --no-queries --problems --time -5 --store " + store);
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.out.find("--time"), std::string::npos) << t.out;
+  // A problem whose start is in collision is refused before anything is stored.
+  replaceIn("problems.yaml", "start: {p: [-0.05, 0.0, 0.095]", "start: {p: [-0.05, 0.0, 0.0]");
+  const auto bad = run("roadmap build --no-queries --problems " + puzzle() + " --store " + store);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("problems.change.start"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(store));
+}
+
+TEST_F(Cli, InterruptedProblemGrowthKeepsTheJoinedProblemsAndResumes) {
+  const std::string store = (dir_ / "p.db").string();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", 1);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execl(REGRIP_BINARY, REGRIP_BINARY, "roadmap", "build", "--no-queries", "--problems", "--time", "600", "--store",
+          store.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The first problem (change) committed: its start, goal and the passage between.
+  const int first = vertexCountWhenReady(store, 3);
+  ASSERT_GE(first, 3);
+  kill(pid, SIGINT);  // most likely inside the second problem's relaxation
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 130);
+  const auto g = regrip::roadmap::RoadmapStore::openForReading(store).loadGraph(regrip::Metric(0.05));
+  EXPECT_GE(g.vertexCount(), first);
+  // Resumed with a second's budget: change is already joined, the rest is not.
+  const auto again = run("roadmap build --no-queries --problems --time 1 --store " + store);
+  const auto at = again.out.find("] problem change ");
+  ASSERT_NE(at, std::string::npos) << again.out;
+  const std::string line = again.out.substr(at, again.out.find('\n', at) - at);
+  EXPECT_NE(line.find("already connected +0 v +0 e"), std::string::npos) << line;
+  EXPECT_NE(again.out.find("not joined:"), std::string::npos) << again.out;
+  EXPECT_EQ(again.status, 1) << again.out;
+}
+
+}  // namespace

@@ -92,6 +92,53 @@ TEST_F(GrowSession, RandomQueriesFollowTheChainsWithValidSamples) {
   for (const auto& X : graph_.vertices()) EXPECT_TRUE(world_.isValid(X));
 }
 
+// Problem queries (growth without an operator): one round over every problem,
+// then rounds over those still not joined, each reported; an invalid problem
+// endpoint is refused before anything grows.
+TEST_F(GrowSession, ProblemsNotJoinedAreRetriedRoundAfterRound) {
+  // A closed box shell around (0.3, 0): its inside is valid but unreachable.
+  const double c = 0.3, h = 0.02, t = 0.004;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign : {-1, 1}) {
+      Eigen::Vector3d size = Eigen::Vector3d::Constant(2 * h + 2 * t), p(c, 0, 0);
+      size[axis] = t;
+      p[axis] += sign * (h + t / 2);
+      world_.addFixed("shell" + std::to_string(axis) + (sign > 0 ? "+" : "-"), geometry::Shape::box(size),
+                      {p, Eigen::Quaterniond::Identity()});
+    }
+  queries_.chains.clear();
+  queries_.problems = {{"open", at(-0.3, 0), at(-0.1, 0), nullptr}, {"boxed", at(0, 0), at(c, 0), nullptr}};
+  queries_.problem_rounds = 3;
+  params_.planner_check_budget = 20'000;  // the boxed query fails fast
+  std::vector<std::string> labels;
+  std::vector<int> totals;
+  const auto r = growRoadmap(world_, params_, graph_, queries_, [&](const Graph&, const GrowStep& s) {
+    labels.push_back(s.label);
+    totals.push_back(s.total);
+  });
+  EXPECT_EQ(r.status, GrowSessionStatus::kCompleted);
+  EXPECT_EQ(labels, (std::vector<std::string>{"problem open", "problem boxed", "problem boxed, round 2",
+                                              "problem boxed, round 3"}));
+  EXPECT_EQ(totals, (std::vector<int>{2, 2, 3, 4}));
+  EXPECT_EQ(r.joined, (std::vector<std::string>{"open"}));
+  EXPECT_EQ(r.unjoined, (std::vector<std::string>{"boxed"}));
+}
+
+TEST_F(GrowSession, AnInvalidProblemEndpointIsRefusedNamingTheProblem) {
+  world_.addFixed("wall", geometry::Shape::box({0.01, 0.01, 0.01}), at(0.2, 0.3));
+  queries_.chains.clear();
+  queries_.file = "problems.yaml";
+  queries_.problems = {{"p", at(0, 0), at(0.2, 0.3), nullptr}};
+  try {
+    growRoadmap(world_, params_, graph_, queries_);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "problems.yaml");
+    EXPECT_EQ(e.field(), "problems.p.goal");
+  }
+  EXPECT_EQ(graph_.vertexCount(), 0);
+}
+
 TEST(Samplers, KindsByNameAndSamplesAreValid) {
   EXPECT_EQ(samplerKindFromName("uniform"), SamplerKind::kUniform);
   EXPECT_EQ(samplerKindFromName("gaussian"), SamplerKind::kGaussian);

@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "regrip/geometry/shapes.hpp"
+#include "regrip/roadmap/ompl_adapter.hpp"
+#include "regrip/roadmap/search.hpp"
 
 namespace regrip::roadmap {
 namespace {
@@ -143,6 +147,49 @@ TEST(Graph, NearestAndComponents) {
   EXPECT_EQ(g.near(at(0.0, 0), 0.15), (std::vector<VertexId>{0, 1}));
   EXPECT_EQ(g.addEdge(1, 0), 0);  // an existing edge is not added twice
   EXPECT_THROW(g.addEdge(2, 2), std::logic_error);
+}
+
+}  // namespace
+}  // namespace regrip::roadmap
+
+namespace regrip::roadmap {
+namespace {
+
+// A problem's world (RoadmapGrower::grow, `problem_world`): the scene's world with
+// the problem's obstacles. A query the roadmap joins only through an obstacle is
+// not joined in that world; growing it there adds a route that avoids it.
+TEST(GrowInProblemWorld, AnObstacleOnTheOnlyRouteMakesTheQueryGrowAnotherOne) {
+  collision::CollisionWorld scene(Metric(0.01), 0.001);
+  scene.setMovable("dot", geometry::Shape::box({0.001, 0.001, 0.001}));
+  scene.setWorkspace(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1));
+  collision::CollisionWorld problem = scene;
+  problem.addFixed("block", geometry::Shape::box({0.02, 0.02, 0.02}), at(0.25, 0), true);  // on the straight line
+  GrowParams params;
+  params.radius = 0.1;
+  Graph graph(Metric(0.01));
+  RoadmapGrower g(scene, params);
+  const Configuration s = at(0, 0), t = at(0.5, 0);
+  ASSERT_EQ(g.grow(graph, s, t).how, "straight edge");  // in the scene alone
+  ASSERT_EQ(graph.edgeCount(), 1);
+  seedOmpl(1);
+  const auto r = g.grow(graph, s, t, nullptr, &problem);
+  EXPECT_NE(r.how, "already connected");
+  ASSERT_TRUE(r.connected) << r.how;
+  EXPECT_GT(r.vertices_added, 0);
+  // A roadmap path from s to t whose every vertex and edge is valid in the
+  // problem's world: the straight edge is blocked, so it is another route.
+  const VertexId vs = graph.near(s, 1e-12).at(0), vt = graph.near(t, 1e-12).at(0);
+  const SearchGraph sg{graph, {}, {}};
+  const auto path = astar(
+      sg, vs, vt,
+      [&](int, VertexId a, VertexId b, double len) {
+        return problem.isMotionValid(graph.vertex(a), graph.vertex(b)) ? len : std::numeric_limits<double>::infinity();
+      },
+      [&](VertexId v) { return problem.isValid(graph.vertex(v)); });
+  ASSERT_TRUE(path.found);
+  EXPECT_GT(path.vertices.size(), 2u);
+  // Asked again in the problem's world, the roadmap now answers it.
+  EXPECT_EQ(g.grow(graph, s, t, nullptr, &problem).how, "already connected");
 }
 
 }  // namespace

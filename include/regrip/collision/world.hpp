@@ -80,6 +80,8 @@ class CollisionWorld {
   double resolution() const { return resolution_; }
   const std::vector<Body>& fixedBodies() const { return fixed_; }
   const Body& movable() const { return movable_; }
+  /// The bodies given to allowCollision.
+  const std::set<std::string>& allowedCollisions() const { return allowed_; }
   const Eigen::Vector3d& workspaceMin() const { return ws_lo_; }
   const Eigen::Vector3d& workspaceMax() const { return ws_hi_; }
 

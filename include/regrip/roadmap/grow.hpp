@@ -28,13 +28,26 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "regrip/collision/world.hpp"
 #include "regrip/roadmap/graph.hpp"
+#include "regrip/roadmap/relaxation.hpp"
 
 namespace regrip::roadmap {
+
+/// What RunPlanner does when neither the roadmap nor the straight motion joins a
+/// query (docs/roadmap.md, "Growth without an operator").
+enum class NarrowPassage {
+  kNone,        ///< the OMPL planner alone, as in the paper (an operator's keyframes make it easy)
+  kRelaxation,  ///< iterative relaxation of constraints (roadmap/relaxation.hpp) with that planner
+};
+const char* toString(NarrowPassage n);
+/// "none" or "relaxation". @throws InputError naming `field` for another name.
+NarrowPassage narrowPassageFromName(const std::string& name, const std::string& field = "narrow_passage");
 
 struct GrowParams {
   /// r: near-set radius [metric units, m]. Unset: 1.2 L, L the scene's metric
@@ -47,6 +60,8 @@ struct GrowParams {
   /// Collision checks one RunPlanner call may spend: a budget in checks, not in
   /// seconds, so the same seed grows the same roadmap on any machine.
   std::uint64_t planner_check_budget = 2'000'000;
+  NarrowPassage narrow_passage = NarrowPassage::kNone;
+  RelaxationParams relaxation;  ///< used with NarrowPassage::kRelaxation; its planner is `planner`
   // No seed here: RunPlanner draws from OMPL's process-wide generator, seeded once
   // by the caller (roadmap::seedOmpl; see roadmap/grow_session.hpp, "Seeding").
 
@@ -64,6 +79,11 @@ struct GrowResult {
                                  ///< "invalid endpoint"
   int vertices_added = 0, edges_added = 0;
   double seconds = 0;
+  /// With NarrowPassage::kRelaxation and a planner call: how it ended, and its
+  /// local repairs.
+  std::optional<RelaxationStatus> relaxation;
+  int repairs = 0;
+  double relaxation_level = 0;  ///< RelaxationRun::level: where a failed one stopped
 };
 
 class RoadmapGrower {
@@ -71,10 +91,19 @@ class RoadmapGrower {
   /// `world` is the fixed object alone (no problem obstacles): the roadmap serves
   /// every environment, and obstacles are handled lazily at query time.
   RoadmapGrower(const collision::CollisionWorld& world, GrowParams params);
+  ~RoadmapGrower();
 
   /// Algorithm 1 for one query. `cancel`, when set during a planner call, stops it.
+  ///
+  /// `problem_world`, when given, is the world of a problem: the scene's world with
+  /// that problem's obstacles (it must outlive the grower). The query then counts
+  /// as joined only by a roadmap path valid in it, and RunPlanner plans in it; the
+  /// path it adds is valid in the scene's world too (obstacles only take space
+  /// away), so the roadmap stays one for every environment, now with a route that
+  /// avoids those obstacles. `time_s`, when positive, caps the planner's wall time.
   GrowResult grow(Graph& graph, const Configuration& q_start, const Configuration& q_goal,
-                  const std::atomic<bool>* cancel = nullptr);
+                  const std::atomic<bool>* cancel = nullptr, const collision::CollisionWorld* problem_world = nullptr,
+                  double time_s = 0);
 
   /// ULoop(q) as above (exposed for tests).
   bool usefulCycle(const Graph& graph, const Configuration& q) const;
@@ -84,10 +113,15 @@ class RoadmapGrower {
   /// returns its id and counts the edges added.
   VertexId addConnected(Graph& graph, const Configuration& q, int& edges_added) const;
   /// Adds the states of a valid path from a (a vertex) sparsely, ending at vertex b.
-  void addSparse(Graph& graph, VertexId a, VertexId b, const std::vector<Configuration>& path, GrowResult& r) const;
+  /// Its straight edges are checked in `w` (the world the path was planned in).
+  void addSparse(Graph& graph, VertexId a, VertexId b, const std::vector<Configuration>& path, GrowResult& r,
+                 const collision::CollisionWorld& w) const;
   /// Shortest roadmap distance a -> b, entering and leaving through the vertices
   /// within r that a and b see; infinity when the roadmap does not join them.
-  double roadmapDistance(const Graph& graph, const Configuration& a, const Configuration& b) const;
+  /// With `problem_world`, only vertices and edges valid in it count.
+  double roadmapDistance(const Graph& graph, const Configuration& a, const Configuration& b,
+                         const collision::CollisionWorld* problem_world = nullptr) const;
+  const RelaxationLadder& ladder(const collision::CollisionWorld& w);
   /// A vertex at distance 0 from q (within a rounding tolerance that scales with
   /// the scene), if any (so a query repeated adds nothing).
   std::optional<VertexId> existing(const Graph& graph, const Configuration& q) const;
@@ -95,6 +129,7 @@ class RoadmapGrower {
   const collision::CollisionWorld& world_;
   GrowParams params_;
   std::uint64_t runs_ = 0;
+  std::map<const collision::CollisionWorld*, std::unique_ptr<RelaxationLadder>> ladders_;
 };
 
 }  // namespace regrip::roadmap

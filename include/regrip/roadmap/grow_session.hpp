@@ -22,24 +22,47 @@
 
 namespace regrip::roadmap {
 
+/// A problem's own start and goal as a query (growth without an operator,
+/// docs/roadmap.md): grown in the problem's world, so that the roadmap gains a
+/// route that avoids its obstacles (RoadmapGrower::grow, `problem_world`).
+struct ProblemQuery {
+  std::string name;
+  Configuration start, goal;
+  /// The scene's world with the problem's obstacles; null when it has none.
+  std::shared_ptr<const collision::CollisionWorld> world;
+};
+
 /// The queries of one growth session.
 struct GrowQueries {
   std::vector<scene::KeyframeChain> chains;  ///< operator queries, grown first, in order
   std::string file;                          ///< the queries file the chains came from (named in errors)
-  int random = 0;                            ///< random queries after the chains; >= 0
+  /// Problem queries, after the chains: round after round over the problems the
+  /// roadmap does not yet join, at most `problem_rounds` rounds (and within
+  /// `time_s`). Each round draws new random numbers, so a failed query is retried.
+  std::vector<ProblemQuery> problems;
+  int problem_rounds = 1;
+  int random = 0;  ///< random queries after the problems; >= 0
   SamplerKind sampler = SamplerKind::kGaussian;
+  /// Wall-time limit of the whole session [s]; 0: none. It caps each planner call
+  /// too, so the session ends within about a second of it. A session that reaches
+  /// it is not repeatable to the vertex (the machine's speed decided where it
+  /// stopped); one that ends earlier is.
+  double time_s = 0;
 
-  /// Queries in all: one per consecutive keyframe pair, plus `random`.
+  /// Queries in a first pass: one per consecutive keyframe pair, one per problem,
+  /// plus `random` (later problem rounds add to it).
   int count() const;
-  /// Every keyframe must be a valid configuration of `world`.
+  /// Every keyframe must be a valid configuration of `world`, every problem's
+  /// start and goal one of its own world.
   /// @throws InputError(file, "chains[c].frames[k]") for the first invalid one
-  /// (InputError(file, "random") for a negative count).
+  /// (InputError(file, "random") for a negative count, "problems.<name>.start" or
+  /// ".goal" for an invalid problem endpoint).
   void validate(const collision::CollisionWorld& world) const;
 };
 
 /// One completed query, as reported to the caller.
 struct GrowStep {
-  std::string label;  ///< "<chain name> k->k+1" or "random i" (1-based)
+  std::string label;  ///< "<chain name> k->k+1", "problem <name>" (", round r" after the first) or "random i" (1-based)
   int index = 0;      ///< 1-based among the session's queries
   int total = 0;      ///< GrowQueries::count()
   GrowResult result;
@@ -53,13 +76,18 @@ enum class GrowSessionStatus {
   kCompleted,         ///< every query was grown
   kCancelled,         ///< `cancel` was set: the query under way was dropped (not reported)
   kSamplerExhausted,  ///< the sampler found no valid configuration: random growth stopped early
+  kTimeUp,            ///< GrowQueries::time_s was reached
 };
 const char* toString(GrowSessionStatus s);
 
 struct GrowSessionResult {
   GrowSessionStatus status = GrowSessionStatus::kCompleted;
   int done = 0;   ///< queries completed (and reported)
-  int total = 0;  ///< GrowQueries::count()
+  int total = 0;  ///< GrowQueries::count() and the later problem rounds
+  /// The problems the roadmap joins (in their own worlds) at the end, and those it
+  /// does not, in GrowQueries::problems order.
+  std::vector<std::string> joined, unjoined;
+  double seconds = 0;  ///< wall time of the session
 };
 
 /// Grows `graph` in `world` (the fixed object alone) with `params`: validates the

@@ -41,6 +41,19 @@ struct OmplRun {
   std::vector<Configuration> path;  ///< empty unless solved
 };
 
+/// How one OMPL run is made and bounded (runOmplPlanner).
+struct OmplRunOptions {
+  std::string planner = "RRTConnect";
+  double time_s = 10.0;      ///< wall-time budget [s]
+  std::uint64_t checks = 0;  ///< collision-check budget; 0: none
+  /// The planner's "range" (longest tree step) [metric units, m], for planners
+  /// that have one; 0 keeps OMPL's default, a fifth of the space's extent -- far
+  /// longer than a cage around a fixed object, so most steps fail in a narrow
+  /// passage (docs/roadmap.md, "Growth without an operator").
+  double range = 0;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
 /// One run of an OMPL planner on the object-only problem start -> goal in
 /// `world`, within a wall-time budget and, when `check_budget` > 0, a budget of
 /// collision checks (which makes a seeded run repeatable on any machine). A set
@@ -49,5 +62,7 @@ struct OmplRun {
 OmplRun runOmplPlanner(const collision::CollisionWorld& world, const Configuration& start, const Configuration& goal,
                        const std::string& planner, double time_budget_s, std::uint64_t check_budget = 0,
                        const std::atomic<bool>* cancel = nullptr);
+OmplRun runOmplPlanner(const collision::CollisionWorld& world, const Configuration& start, const Configuration& goal,
+                       const OmplRunOptions& options);
 
 }  // namespace regrip::roadmap
