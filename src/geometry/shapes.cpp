@@ -247,4 +247,56 @@ Mesh plateWithHoles(const PlateParams& P) {
   return m;
 }
 
+Mesh twistedBar(const TwistedBarParams& P) {
+  if (!(P.length > 0)) throw InputError("", "length", "must be positive");
+  if (!(P.width > 0)) throw InputError("", "width", "must be positive");
+  if (!(P.thickness > 0)) throw InputError("", "thickness", "must be positive");
+  if (!std::isfinite(P.twist)) throw InputError("", "twist", "must be finite");
+  if (P.segments < 2 || P.segments % 2 != 0) throw InputError("", "segments", "must be even and at least 2");
+  if (P.width_segments < 1) throw InputError("", "width_segments", "must be at least 1");
+  if (P.thickness_segments < 1) throw InputError("", "thickness_segments", "must be at least 1");
+  // The section's boundary, counter-clockwise in (y, z) seen from +x (y x z = x):
+  // along -z's side in +y, up the +y side, back along +z's, down the -y side.
+  const double a = P.width / 2, b = P.thickness / 2;
+  std::vector<Eigen::Vector2d> ring;
+  const int nw = P.width_segments, nt = P.thickness_segments;
+  for (int k = 0; k < nw; ++k) ring.emplace_back(-a + P.width * k / nw, -b);
+  for (int k = 0; k < nt; ++k) ring.emplace_back(a, -b + P.thickness * k / nt);
+  for (int k = 0; k < nw; ++k) ring.emplace_back(a - P.width * k / nw, b);
+  for (int k = 0; k < nt; ++k) ring.emplace_back(-a, b - P.thickness * k / nt);
+  const int K = int(ring.size()), n = P.segments;
+  Mesh m;
+  for (int i = 0; i <= n; ++i) {
+    const double x = -P.length / 2 + P.length * i / n;
+    const double th = P.twist * x / P.length;
+    const double c = std::cos(th), s = std::sin(th);
+    for (const auto& uv : ring) m.vertices.emplace_back(x, c * uv.x() - s * uv.y(), s * uv.x() + c * uv.y());
+  }
+  auto id = [K](int i, int k) { return i * K + (k % K); };
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < K; ++k) {
+      // Quad a-b-c-d counter-clockwise seen from outside: along the ring, then along +x.
+      const int qa = id(i, k), qb = id(i, k + 1), qc = id(i + 1, k + 1), qd = id(i + 1, k);
+      if (i % 2 == 0) {
+        addQuad(m, qa, qb, qc, qd);  // diagonal a-c
+      } else {
+        m.triangles.push_back({qa, qb, qd});  // diagonal b-d
+        m.triangles.push_back({qb, qc, qd});
+      }
+    }
+  // End caps: fans around the axis, the +x end counter-clockwise seen from +x.
+  for (int end = 0; end < 2; ++end) {
+    const int i = end == 0 ? 0 : n;
+    const int c = int(m.vertices.size());
+    m.vertices.emplace_back(end == 0 ? -P.length / 2 : P.length / 2, 0.0, 0.0);
+    for (int k = 0; k < K; ++k) {
+      if (end == 0)
+        m.triangles.push_back({c, id(i, k + 1), id(i, k)});
+      else
+        m.triangles.push_back({c, id(i, k), id(i, k + 1)});
+    }
+  }
+  return m;
+}
+
 }  // namespace regrip::geometry

@@ -1,5 +1,6 @@
 #pragma once
-// Procedural shapes of the ring-and-card puzzle (paper section IV-A, Figs. 1, 5).
+// Procedural shapes of the bundled puzzles: the ring and card (paper section IV-A,
+// Figs. 1, 5) and the twisted bar (docs/puzzle.md, "The twisted-bar puzzle").
 #include <vector>
 
 #include "regrip/geometry/mesh.hpp"
@@ -45,5 +46,29 @@ struct PlateParams {
 /// walls and hole walls share vertices: watertight, no T-junctions.
 /// @throws InputError when a hole leaves the plate or two holes overlap.
 Mesh plateWithHoles(const PlateParams& params);
+
+struct TwistedBarParams {
+  double length = 0.2;      ///< along the local x axis, centred at the origin [m]
+  double width = 0.05;      ///< side of the cross-section along local y at x = 0 [m]
+  double thickness = 0.01;  ///< side of the cross-section along local z at x = 0 [m]
+  /// Total turn of the cross-section about +x from the -x end to the +x end [rad]
+  /// (right-handed; negative turns the other way). The section at x is turned by
+  /// twist * x / length, so the ends are at -twist/2 and +twist/2.
+  double twist = 1.5707963267948966;
+  int segments = 96;           ///< slabs along the length (even, so the diagonals alternate evenly)
+  int width_segments = 8;      ///< vertices per width side of the section, less one
+  int thickness_segments = 2;  ///< vertices per thickness side of the section, less one
+};
+
+/// A rectangular bar twisted about its axis (local x): a thickened helicoidal strip,
+/// the moving piece of the twisted-bar puzzle (after OMPL.app's Twistycool). Sections
+/// at `segments` + 1 stations, each the width x thickness rectangle turned about x,
+/// joined by quads whose diagonals alternate from slab to slab (so the triangulation
+/// leans neither way on average), capped by fans at the ends: watertight, outward.
+/// Its volume is exactly length * width * thickness * (1 + 2 cos^2(d)) / 3 with
+/// d = twist / (2 segments) (the prismatoid formula per slab); the smooth bar's is
+/// length * width * thickness, as a twist keeps every section's area.
+/// @throws InputError when a size is not positive or a segment count too small.
+Mesh twistedBar(const TwistedBarParams& params);
 
 }  // namespace regrip::geometry
