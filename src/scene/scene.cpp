@@ -92,6 +92,22 @@ geometry::Shape readShape(const Reader& r, const fs::path& baseDir, std::string&
     if (P.tube_segments < 6) r["tube_segments"].fail("must be at least 6");
     return geometry::Shape::fromMesh(geometry::torusArc(P));
   }
+  if (type == "twisted_bar") {
+    r.onlyKeys({"type", "length", "width", "thickness", "twist", "segments", "width_segments", "thickness_segments"});
+    geometry::TwistedBarParams P;
+    P.length = r["length"].positive();
+    P.width = r["width"].positive();
+    P.thickness = r["thickness"].positive();
+    P.twist = r["twist"].number();
+    if (r.has("segments")) P.segments = r["segments"].integer();
+    if (r.has("width_segments")) P.width_segments = r["width_segments"].integer();
+    if (r.has("thickness_segments")) P.thickness_segments = r["thickness_segments"].integer();
+    try {
+      return geometry::Shape::fromMesh(geometry::twistedBar(P));
+    } catch (const InputError& e) {
+      throw InputError(r.file(), r.path() + "." + e.field(), e.message());
+    }
+  }
   if (type == "mesh") {
     r.onlyKeys({"type", "file", "scale", "recenter", "pose"});
     const fs::path file = baseDir / r["file"].string();
@@ -116,7 +132,7 @@ geometry::Shape readShape(const Reader& r, const fs::path& baseDir, std::string&
     }
     return geometry::Shape::fromMesh(std::move(mesh));
   }
-  r["type"].fail("unknown shape type '" + type + "' (box, plate_with_holes, torus_arc, mesh)");
+  r["type"].fail("unknown shape type '" + type + "' (box, plate_with_holes, torus_arc, twisted_bar, mesh)");
 }
 
 SceneObject readObject(const Reader& r, const fs::path& baseDir, bool roleAllowed) {
@@ -351,9 +367,9 @@ void validateProblem(const Puzzle& puzzle, const Problem& problem) {
   }
 }
 
-fs::path bundledPuzzleDir() {
-  if (const char* env = std::getenv("REGRIP_DATA_DIR")) return fs::path(env) / "puzzles" / "ring_card";
-  return fs::path(REGRIP_DATA_DIR) / "puzzles" / "ring_card";
+fs::path bundledPuzzleDir(const std::string& name) {
+  if (const char* env = std::getenv("REGRIP_DATA_DIR")) return fs::path(env) / "puzzles" / name;
+  return fs::path(REGRIP_DATA_DIR) / "puzzles" / name;
 }
 
 }  // namespace regrip::scene

@@ -32,7 +32,7 @@ const char* toString(Role r);
 struct SceneObject {
   std::string name;
   Role role = Role::kFixed;
-  std::string shape_type;  ///< "box", "plate_with_holes", "torus_arc" or "mesh"
+  std::string shape_type;  ///< "box", "plate_with_holes", "torus_arc", "twisted_bar" or "mesh"
   geometry::Shape shape;
   Configuration pose;  ///< X_WB; ignored for the movable object
 };
@@ -100,7 +100,9 @@ void validateProblem(const Puzzle& puzzle, const Problem& problem);
 /// (the mean over the vertices as read, identical vertices joined).
 geometry::Mesh recenteredAtCentroid(geometry::Mesh mesh);
 
-/// The bundled ring-and-card puzzle's directory (data/puzzles/ring_card).
-std::filesystem::path bundledPuzzleDir();
+/// A bundled puzzle's directory, data/puzzles/<name> (REGRIP_DATA_DIR in the
+/// environment overrides data/): the ring-and-card puzzle by default, or
+/// "twisted_bar" (docs/puzzle.md).
+std::filesystem::path bundledPuzzleDir(const std::string& name = "ring_card");
 
 }  // namespace regrip::scene
