@@ -25,12 +25,14 @@ constexpr double kPi = std::numbers::pi;
 // The puzzle's dimensions (data/puzzles/twisted_bar/scene.yaml, docs/puzzle.md).
 constexpr double kBarLength = 0.2;  // L = 0.1 is half of it
 constexpr double kBarWidth = 0.08, kBarThickness = 0.01;
-constexpr double kTwist = kPi / 2;  // over the whole length
-constexpr double kWallThickness = 0.01;  // the wall fills |x| <= 0.005 around the window
-constexpr double kStandOff = 0.2;        // |x| of the problems' starts and goals
+constexpr double kTwist = kPi / 2;                             // over the whole length
+constexpr double kWallThickness = 0.01;                        // the wall fills |x| <= 0.005 around the window
+constexpr double kStandOff = 0.2;                              // |x| of the problems' starts and goals
 constexpr double kWindowHalfY = 0.056, kWindowHalfZ = 0.0225;  // half the window's width and height
 
-Eigen::Quaterniond aboutX(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX())); }
+Eigen::Quaterniond aboutX(double angle) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()));
+}
 
 /// The bar's origin at x on the window's axis, turned about x so that its section
 /// in every plane x' = const is the one the twist puts there at x = 0 turned by
