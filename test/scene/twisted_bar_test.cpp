@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "regrip/core/error.hpp"
 #include "regrip/core/interpolation.hpp"
 #include "regrip/core/rng.hpp"
 #include "regrip/geometry/mesh_io.hpp"
@@ -240,6 +241,27 @@ TEST_F(TwistedBar, AnStlOfTheBarGivesTheSameValidity) {
   EXPECT_GT(invalid, 100);
   // And the STL bar screws through too.
   EXPECT_EQ(firstInvalidState(wm, screwSolution(copy.problems.get("through"))), -1);
+  fs::remove_all(dir);
+}
+
+TEST_F(TwistedBar, ABadShapeFieldIsNamed) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("regrip_twisted_bad_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(pz().dir / "scene.yaml");
+  std::string text{std::istreambuf_iterator<char>(in), {}};
+  const auto i = text.find("segments: 48");
+  ASSERT_NE(i, std::string::npos);
+  text.replace(i, 12, "segments: 47");
+  std::ofstream(dir / "scene.yaml") << text;
+  try {
+    loadScene(dir / "scene.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir / "scene.yaml").string());
+    EXPECT_EQ(e.field(), "objects[4].shape.segments");
+  }
   fs::remove_all(dir);
 }
 
