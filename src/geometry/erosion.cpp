@@ -13,9 +13,7 @@ Mesh erodedMesh(const Mesh& mesh, double depth) {
   REGRIP_CHECK(depth >= 0 && std::isfinite(depth), "erosion depth must be finite and >= 0");
   Mesh out = mesh;
   if (depth == 0) return out;
-  // The distinct outward normals of the faces around each vertex: a flat region of
-  // many triangles counts once, so the least-squares point is not pulled towards
-  // the side that happens to be tessellated more finely.
+  // The outward normals of the faces around each vertex.
   std::vector<std::vector<Eigen::Vector3d>> normals(mesh.vertices.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
@@ -23,11 +21,7 @@ Mesh erodedMesh(const Mesh& mesh, double depth) {
     const Eigen::Vector3d n = (b - a).cross(c - a);
     if (n.norm() < 1e-300) continue;  // degenerate triangle: no plane
     const Eigen::Vector3d u = n.normalized();
-    for (int k : tri) {
-      auto& list = normals[k];
-      if (std::none_of(list.begin(), list.end(), [&](const Eigen::Vector3d& m) { return m.dot(u) > 1 - 1e-9; }))
-        list.push_back(u);
-    }
+    for (int k : tri) normals[k].push_back(u);
   }
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     const auto& list = normals[v];
@@ -46,13 +40,12 @@ Mesh erodedMesh(const Mesh& mesh, double depth) {
     Eigen::Vector3d d = Eigen::Vector3d::Zero();
     for (int i = 0; i < 3; ++i) {
       const double lambda = eig.eigenvalues()[i];
-      if (lambda < 1e-2 * top) continue;  // a direction the planes barely constrain
+      // A direction the planes barely constrain (within ~6 degrees of all of them):
+      // left alone, or the tip of a needle would run far down its axis.
+      if (lambda < 1e-2 * top) continue;
       const Eigen::Vector3d e = eig.eigenvectors().col(i);
       d += e * (e.dot(rhs) / lambda);
     }
-    // A sharp spike's mitre runs far; no vertex moves more than 3 depth (a cube
-    // corner moves sqrt(3) depth).
-    if (d.norm() > 3 * depth) d *= 3 * depth / d.norm();
     out.vertices[v] += d;
   }
   return out;

@@ -126,6 +126,24 @@ TEST(Erosion, ThinnestWallIsThePlatesThicknessAndTheTubesDiameter) {
   EXPECT_LE(w, 2 * 0.004 + 1e-9);
 }
 
+TEST(Erosion, TheTipOfANeedleStaysWhereItIs) {
+  // A needle: a tetrahedron 0.2 tall on a 10 mm equilateral base. Its side faces
+  // are within 0.8 degrees of its axis, so their mitre lies ~69 d down the axis;
+  // the erosion leaves a direction the planes barely constrain alone, and across
+  // the axis the three normals cancel by symmetry: the tip does not move. The base
+  // corners, where the base meets two sides, still move inward.
+  Mesh m;
+  const double s = 0.01, h = 0.2;
+  m.vertices = {{0, 0, 0}, {s, 0, 0}, {s / 2, s * std::sqrt(3.0) / 2, 0}, {s / 2, s * std::sqrt(3.0) / 6, h}};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  ASSERT_TRUE(m.isWatertight());
+  ASSERT_GT(m.volume(), 0);
+  const double d = 0.0005;
+  const Mesh e = erodedMesh(m, d);
+  EXPECT_LT((e.vertices[3] - m.vertices[3]).norm(), 1e-12);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(e.vertices[i].z(), d, 1e-9);  // up off the base plane by d
+}
+
 TEST(Erosion, ZeroDepthChangesNothing) {
   const Mesh b = boxMesh({0.1, 0.2, 0.3});
   const Mesh e = erodedMesh(b, 0);

@@ -99,3 +99,47 @@ TEST_F(NoOperatorGrowth, TheSameSeedGrowsTheSameRoadmap) {
 
 }  // namespace
 }  // namespace regrip::roadmap
+
+namespace regrip::roadmap {
+namespace {
+
+// The second bundled puzzle, of another kind (docs/puzzle.md): the twisted bar
+// screws through a window. Both problems join from nothing, and every roadmap edge
+// between their starts and goals checks out state by state at the scene's motion
+// resolution (5 mm, a third of the window's clearance). Discrete checking promises
+// no more: paths pulled tight (compaction, Algorithm 1's sparse insertion) graze the
+// window between those steps -- at half or a quarter of the step, and still at a
+// 2 mm resolution -- as OMPL's planners' paths do on this puzzle (docs/puzzle.md).
+TEST(NoOperatorGrowthTwistedBar, BothProblemsJoinAndTheirPathsAreValidStateByState) {
+  const scene::Puzzle pz = scene::loadPuzzle(scene::bundledPuzzleDir("twisted_bar"));
+  const auto world = pz.scene.world();
+  GrowQueries q;
+  q.file = pz.problems.file.string();
+  for (const auto& p : pz.problems.problems) {
+    ASSERT_FALSE(world.isMotionValid(p.start, p.goal)) << p.name;
+    q.problems.push_back({p.name, p.start, p.goal, nullptr});
+  }
+  GrowParams params;
+  params.narrow_passage = NarrowPassage::kRelaxation;
+  params.planner_time_s = 600;
+  seedOmpl(1);
+  Graph graph(world.metric());
+  const auto session = growRoadmap(world, params, graph, q);
+  EXPECT_TRUE(session.unjoined.empty());
+  const SearchGraph sg{graph, {}, {}};
+  for (const auto& p : pz.problems.problems) {
+    const auto path = astar(
+        sg, graph.near(p.start, 1e-12).at(0), graph.near(p.goal, 1e-12).at(0),
+        [](int, VertexId, VertexId, double len) { return len; }, [](VertexId) { return true; });
+    ASSERT_TRUE(path.found) << p.name;
+    for (std::size_t i = 0; i + 1 < path.vertices.size(); ++i) {
+      const Configuration &a = graph.vertex(path.vertices[i]), &b = graph.vertex(path.vertices[i + 1]);
+      const int n = std::max(1, int(std::ceil(world.metric()(a, b) / world.resolution())));
+      for (int k = 0; k <= n; ++k)
+        ASSERT_TRUE(world.isValid(interpolate(a, b, double(k) / n))) << p.name << " edge " << i << " step " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace regrip::roadmap

@@ -6,9 +6,8 @@
 //
 // Erosion moves every face of a shape inward by `depth`. A box primitive loses
 // 2 depth on each side length. A mesh moves each vertex to the point that lies
-// `depth` inside every distinct plane of its incident faces, in the least-squares
-// sense (the mitred offset of a polyhedron: exact on flat faces, edges and corners,
-// close to the exact offset on a finely tessellated curved surface). The result is
+// `depth` inside the plane of every incident face, in the least-squares sense (the mitred offset of a polyhedron: exact
+// on flat faces, edges and corners, close to the exact offset on a finely tessellated curved surface). The result is
 // meant for collision checks of a relaxed problem, not for display: an erosion deeper
 // than half the local thickness turns a wall inside out, so callers bound the depth
 // by `thinnestWall`.
