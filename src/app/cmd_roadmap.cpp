@@ -1,4 +1,6 @@
 // regrip roadmap build | info | costs
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -79,6 +81,14 @@ int build(const BuildOptions& o) {
                static_cast<unsigned long long>(o.seed),
                o.time_s > 0 ? (", at most " + std::to_string(int(o.time_s)) + " s").c_str() : "");
 
+  // On a terminal, a status line while a relaxation plan works through its levels
+  // (a problem can take a minute); a log gets only the line per query below.
+  int next_query = 1;
+  if (isatty(fileno(stderr)))
+    grow.relaxation_progress = [&](const roadmap::RelaxationProgress& p) {
+      std::fprintf(stderr, "\r  query %d: relaxation at level %.3f, %d local repairs, %.1f s   ", next_query, p.level,
+                   p.repairs, p.seconds);
+    };
   const roadmap::GrowParams gp = grow.resolved(pz.scene.metric_length);  // as recorded: the radius used
   auto commit = [&](const roadmap::Graph& g, const roadmap::GrowStep& step) {
     const double total = previous + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -95,6 +105,8 @@ int build(const BuildOptions& o) {
                         {"build_seconds", std::to_string(total)},
                         {"sampler", o.sampler}});
     const auto& r = step.result;
+    next_query = step.index + 1;
+    if (r.relaxation && isatty(fileno(stderr))) std::fprintf(stderr, "\r%78s\r", "");
     std::fprintf(stderr, "[%3d/%3d] %-28s %-17s +%d v +%d e (%.2f s", step.index, step.total, step.label.c_str(),
                  r.how.c_str(), r.vertices_added, r.edges_added, r.seconds);
     if (r.relaxation) std::fprintf(stderr, ", %s, %d local repairs", roadmap::toString(*r.relaxation), r.repairs);

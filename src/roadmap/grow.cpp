@@ -242,7 +242,7 @@ GrowResult RoadmapGrower::grow(Graph& graph, const Configuration& qs, const Conf
   const double guard = time_s > 0 ? std::min(time_s, params_.planner_time_s) : params_.planner_time_s;
   std::vector<Configuration> path;
   if (params_.narrow_passage == NarrowPassage::kRelaxation) {
-    const RelaxationRun run = ladder(pw).plan(qs, qg, guard, cancel);
+    const RelaxationRun run = ladder(pw).plan(qs, qg, guard, cancel, params_.relaxation_progress);
     ++runs_;
     r.relaxation = run.status;
     r.repairs = run.repairs;

@@ -188,7 +188,7 @@ bool RelaxationLadder::tighten(double level, std::vector<Configuration>& path, i
 }
 
 RelaxationRun RelaxationLadder::plan(const Configuration& start, const Configuration& goal, double time_s,
-                                     const std::atomic<bool>* cancel) const {
+                                     const std::atomic<bool>* cancel, const RelaxationProgressFn& progress) const {
   const auto t0 = Clock::now();
   const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_s));
   auto checksSoFar = [&] {
@@ -222,6 +222,10 @@ RelaxationRun RelaxationLadder::plan(const Configuration& start, const Configura
     return finish(why == RelaxationStatus::kSolved ? RelaxationStatus::kUnsolvedAtTop : why);
   }
   run.path = first.path;
+  auto report = [&] {
+    if (progress) progress({run.level, run.repairs, std::chrono::duration<double>(Clock::now() - t0).count()});
+  };
+  report();
   // Down the levels; a step that fails is halved, up to max_halvings deep: the
   // stack holds the levels still to reach, the nearest on top.
   std::vector<std::pair<double, int>> todo;  // (level, halvings that led to it)
@@ -231,6 +235,7 @@ RelaxationRun RelaxationLadder::plan(const Configuration& start, const Configura
     if (tighten(target, run.path, run.repairs, std::max(1e-3, secondsLeft(deadline)), cancel)) {
       run.level = target;
       todo.pop_back();
+      report();
       continue;
     }
     const auto why = stopped();

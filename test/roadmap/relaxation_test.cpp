@@ -96,8 +96,15 @@ TEST_F(Relaxation, PlansThroughTheSlotAndTheSameSeedGivesTheSamePath) {
   ASSERT_FALSE(world_.isMotionValid(start, goal));
   const RelaxationLadder ladder(world_, {});
   seedOmpl(7);
-  const RelaxationRun a = ladder.plan(start, goal, 120.0);
+  std::vector<double> levels;
+  const RelaxationRun a =
+      ladder.plan(start, goal, 120.0, nullptr, [&](const RelaxationProgress& p) { levels.push_back(p.level); });
   ASSERT_TRUE(a.solved()) << toString(a.status);
+  // Reported after the top-level solve and at each level reached, down to the real world.
+  ASSERT_GE(levels.size(), 5u);
+  EXPECT_EQ(levels.front(), 1.0);
+  EXPECT_EQ(levels.back(), 0.0);
+  for (std::size_t i = 1; i < levels.size(); ++i) EXPECT_LT(levels[i], levels[i - 1]);
   EXPECT_EQ(a.level, 0);
   EXPECT_EQ(a.path.front().p, start.p);
   EXPECT_EQ(a.path.back().p, goal.p);

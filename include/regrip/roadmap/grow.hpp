@@ -62,6 +62,8 @@ struct GrowParams {
   std::uint64_t planner_check_budget = 2'000'000;
   NarrowPassage narrow_passage = NarrowPassage::kNone;
   RelaxationParams relaxation;  ///< used with NarrowPassage::kRelaxation; its planner is `planner`
+  /// Called as a relaxation plan reaches each level (progress lines; no effect on the result).
+  RelaxationProgressFn relaxation_progress;
   // No seed here: RunPlanner draws from OMPL's process-wide generator, seeded once
   // by the caller (roadmap::seedOmpl; see roadmap/grow_session.hpp, "Seeding").
 

@@ -19,6 +19,7 @@
 // puzzle: only shapes, their thickness and L.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -63,6 +64,15 @@ struct RelaxationRun {
   double seconds = 0;
 };
 
+/// Where a plan is, reported after the top-level solve and after every level it
+/// reaches (RelaxationLadder::plan's `progress`; for progress lines, not results).
+struct RelaxationProgress {
+  double level = 1;  ///< the level the path is valid at now
+  int repairs = 0;   ///< local replans so far
+  double seconds = 0;
+};
+using RelaxationProgressFn = std::function<void(const RelaxationProgress&)>;
+
 /// The relaxed worlds of one real world, made once and reused across queries.
 class RelaxationLadder {
  public:
@@ -84,7 +94,7 @@ class RelaxationLadder {
   /// Plans start -> goal (both valid in the real world) within `time_s` seconds.
   /// Its random choices come from OMPL's process-wide generator (seedOmpl).
   RelaxationRun plan(const Configuration& start, const Configuration& goal, double time_s,
-                     const std::atomic<bool>* cancel = nullptr) const;
+                     const std::atomic<bool>* cancel = nullptr, const RelaxationProgressFn& progress = {}) const;
 
   /// One tightening step (exposed for tests): `path`, valid at a higher level, made
   /// valid at level s by local replanning; false (path unchanged) when a stretch
