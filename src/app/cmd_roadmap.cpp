@@ -63,9 +63,17 @@ int build(const BuildOptions& o) {
   queries.time_s = o.time_s;
   grow.narrow_passage = roadmap::narrowPassageFromName(
       o.narrow_passage.empty() ? (o.problems ? "relaxation" : "none") : o.narrow_passage, "--narrow-passage");
-  if (o.time_s > 0 && o.grow.planner_time_s == roadmap::GrowParams{}.planner_time_s)
-    grow.planner_time_s = o.time_s;  // --time bounds the session; each planner call may use what is left
-  queries.validate(world);           // the operator's keyframes and the problems, before touching the store
+  // --time bounds the session: each planner call may use what is left of it. A
+  // relaxation plan is bounded by its collision-check budgets, so without --time its
+  // guard is long (600 s) rather than the plain planner's 10 s, and the same seed grows
+  // the same roadmap on a slow machine too.
+  if (o.grow.planner_time_s == roadmap::GrowParams{}.planner_time_s) {
+    if (o.time_s > 0)
+      grow.planner_time_s = o.time_s;
+    else if (grow.narrow_passage == roadmap::NarrowPassage::kRelaxation)
+      grow.planner_time_s = 600;
+  }
+  queries.validate(world);  // the operator's keyframes and the problems, before touching the store
 
   roadmap::RoadmapStore store = roadmap::RoadmapStore::open(o.store, pz.scene.geometryHash(), true);
   roadmap::Graph graph = store.loadGraph(world.metric());

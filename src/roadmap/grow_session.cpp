@@ -95,12 +95,12 @@ GrowSessionResult growRoadmap(const collision::CollisionWorld& world, const Grow
     for (std::size_t i = 0; i < queries.problems.size(); ++i) {
       if (joined[i]) continue;
       any = true;
-      if (round > 1) ++out.total;
       const ProblemQuery& p = queries.problems[i];
       if (timeUp()) {
         record();
         return stop(GrowSessionStatus::kTimeUp);
       }
+      if (round > 1) ++out.total;  // the first round is in count()
       const std::string label = "problem " + p.name + (round > 1 ? ", round " + std::to_string(round) : "");
       if (!step(label, p.start, p.goal, p.world.get())) {
         record();
