@@ -42,14 +42,6 @@ std::vector<std::string> problemsOrAll(const scene::Puzzle& pz, const std::vecto
   return named.empty() ? pz.problems.names() : named;
 }
 
-/// @throws InputError naming --planner for a name OMPL's support does not know.
-void checkPlannerNames(const std::vector<std::string>& planners) {
-  for (const auto& p : planners)
-    if (std::find(roadmap::omplPlannerNames().begin(), roadmap::omplPlannerNames().end(), p) ==
-        roadmap::omplPlannerNames().end())
-      throw InputError("", "--planner", "unknown planner '" + p + "'");
-}
-
 /// The --records file, opened for appending (closed when `file` is empty).
 std::ofstream openRecords(const std::string& file) {
   std::ofstream rec;
@@ -461,6 +453,14 @@ void benchObject(const BenchObjectOptions& o) {
 }
 
 }  // namespace
+
+/// @throws InputError naming --planner for a name OMPL's support does not know.
+void checkPlannerNames(const std::vector<std::string>& planners) {
+  for (const auto& p : planners)
+    if (std::find(roadmap::omplPlannerNames().begin(), roadmap::omplPlannerNames().end(), p) ==
+        roadmap::omplPlannerNames().end())
+      throw InputError("", "--planner", "unknown planner '" + p + "'");
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;

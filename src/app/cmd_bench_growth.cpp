@@ -45,22 +45,15 @@ void benchGrowth(const BenchGrowthOptions& o) {
   if (!(o.ompl_time_s >= 0) || !std::isfinite(o.ompl_time_s))
     throw InputError("", "--ompl-time", "must be a number >= 0");
   if (o.ompl_runs < 0) throw InputError("", "--ompl-runs", "must be >= 0");
-  for (const auto& p : o.planners)
-    if (std::find(roadmap::omplPlannerNames().begin(), roadmap::omplPlannerNames().end(), p) ==
-        roadmap::omplPlannerNames().end())
-      throw InputError("", "--planner", "unknown planner '" + p + "'");
+  checkPlannerNames(o.planners);
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
   for (const auto& p : pz.problems.problems) scene::validateProblem(pz, p);
   const auto world = pz.scene.world();
   std::vector<std::unique_ptr<object_planning::ProblemWorlds>> worlds;
   roadmap::GrowQueries queries;
   queries.file = pz.problems.file.string();
-  for (const auto& p : pz.problems.problems) {
-    worlds.push_back(std::make_unique<object_planning::ProblemWorlds>(pz, p));
-    roadmap::ProblemQuery q{p.name, p.start, p.goal, nullptr};
-    if (!p.obstacles.empty()) q.world = std::make_shared<const collision::CollisionWorld>(pz.worldFor(p));
-    queries.problems.push_back(std::move(q));
-  }
+  queries.problems = roadmap::problemQueries(pz);
+  for (const auto& p : pz.problems.problems) worlds.push_back(std::make_unique<object_planning::ProblemWorlds>(pz, p));
   queries.problem_rounds = 1'000'000;
   queries.time_s = o.time_s;
   roadmap::GrowParams params;

@@ -52,11 +52,7 @@ int build(const BuildOptions& o) {
     // Growth from the puzzle alone (docs/roadmap.md, "Growth without an operator"):
     // each problem's start and goal is a query, in its own world, round after round
     // until every one is joined or --time is up.
-    for (const auto& p : pz.problems.problems) {
-      roadmap::ProblemQuery q{p.name, p.start, p.goal, nullptr};
-      if (!p.obstacles.empty()) q.world = std::make_shared<const collision::CollisionWorld>(pz.worldFor(p));
-      queries.problems.push_back(std::move(q));
-    }
+    queries.problems = roadmap::problemQueries(pz);
     queries.file = pz.problems.file.string();
     queries.problem_rounds = o.time_s > 0 ? 1'000'000 : 1;
   }

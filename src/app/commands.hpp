@@ -41,10 +41,13 @@ void addViewCommands(CLI::App& app);          // cmd_view.cpp: view
 void addSolveCommands(CLI::App& app);         // cmd_solve.cpp: solve (paper III-D)
 void addSolveBenchCommands(CLI::App& bench);  // cmd_bench_solve.cpp: bench solve (paper Table I)
 void addTableBenchCommands(CLI::App& bench);  // cmd_bench_tables.cpp: bench table1 | table2 (paper Tables I, II)
-void addGrowthBenchCommand(CLI::App& bench);
+void addGrowthBenchCommand(CLI::App& bench);  // cmd_bench_growth.cpp: bench growth (no operator, beside OMPL)
+
 /// The median of `v` (the mean of the middle two for an even count; 0 when empty):
 /// the benches' summary statistic (cmd_bench.cpp).
-double median(std::vector<double> v);  // cmd_bench_growth.cpp: bench growth (no operator, beside OMPL)
+double median(std::vector<double> v);
+/// @throws InputError naming --planner for a name OMPL's support does not know (cmd_bench.cpp).
+void checkPlannerNames(const std::vector<std::string>& planners);
 
 /// cmd_grasps_generate.cpp: grasps generate-ring; cmd_bench_grasps.cpp: bench grasps.
 void addGraspsGenerateCommand(CLI::App& grasps);

@@ -7,6 +7,16 @@
 
 namespace regrip::roadmap {
 
+std::vector<ProblemQuery> problemQueries(const scene::Puzzle& puzzle) {
+  std::vector<ProblemQuery> out;
+  for (const auto& p : puzzle.problems.problems) {
+    ProblemQuery q{p.name, p.start, p.goal, nullptr};
+    if (!p.obstacles.empty()) q.world = std::make_shared<const collision::CollisionWorld>(puzzle.worldFor(p));
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
 int GrowQueries::count() const {
   int n = random + int(problems.size());
   for (const auto& c : chains) n += std::max(0, int(c.frames.size()) - 1);

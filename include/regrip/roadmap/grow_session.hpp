@@ -19,6 +19,7 @@
 #include "regrip/roadmap/grow.hpp"
 #include "regrip/roadmap/samplers.hpp"
 #include "regrip/scene/keyframes.hpp"
+#include "regrip/scene/scene.hpp"
 
 namespace regrip::roadmap {
 
@@ -31,6 +32,11 @@ struct ProblemQuery {
   /// The scene's world with the problem's obstacles; null when it has none.
   std::shared_ptr<const collision::CollisionWorld> world;
 };
+
+/// Every problem of `puzzle` as a query, in problems.yaml order; a problem with
+/// obstacles gets its own world (Puzzle::worldFor). What `roadmap build --problems`
+/// and `bench growth` grow from.
+std::vector<ProblemQuery> problemQueries(const scene::Puzzle& puzzle);
 
 /// The queries of one growth session.
 struct GrowQueries {
