@@ -126,6 +126,8 @@ int build(const BuildOptions& o) {
     for (const auto& n : session.unjoined) unjoined += " " + n;
     std::fprintf(stderr, "problems joined:%s%s%s\n", joined.empty() ? " none" : joined.c_str(),
                  unjoined.empty() ? "" : "; not joined:", unjoined.c_str());
+    if (!unjoined.empty() && o.time_s == 0)
+      std::fprintf(stderr, "one round without --time: run again on this store, or give --time S for more rounds\n");
   }
   if (session.status == roadmap::GrowSessionStatus::kTimeUp)
     std::fprintf(stderr, "--time %.0f s reached after %.1f s\n", o.time_s, session.seconds);

@@ -141,6 +141,11 @@ double RoadmapGrower::roadmapDistance(const Graph& graph, const Configuration& a
   return r.found ? r.cost : std::numeric_limits<double>::infinity();
 }
 
+bool RoadmapGrower::joins(const Graph& graph, const Configuration& a, const Configuration& b,
+                          const collision::CollisionWorld* problem_world) const {
+  return roadmapDistance(graph, a, b, problem_world) < std::numeric_limits<double>::infinity();
+}
+
 void RoadmapGrower::addSparse(Graph& graph, VertexId a, VertexId b, const std::vector<Configuration>& path,
                               GrowResult& r, const collision::CollisionWorld& w) const {
   VertexId anchor = a;

@@ -94,11 +94,17 @@ GrowSessionResult growRoadmap(const collision::CollisionWorld& world, const Grow
   // The problems, round after round over those not yet joined. A problem joined
   // once stays joined: growth only adds vertices and edges.
   std::vector<char> joined(queries.problems.size(), 0);
+  // What the roadmap joins at the end: a problem the session did not reach (time up,
+  // Ctrl-C) may be joined already, by an earlier session on the same store or by the
+  // growth of another problem -- asked of the roadmap, not assumed.
   auto record = [&] {
     out.joined.clear();
     out.unjoined.clear();
-    for (std::size_t i = 0; i < queries.problems.size(); ++i)
-      (joined[i] ? out.joined : out.unjoined).push_back(queries.problems[i].name);
+    for (std::size_t i = 0; i < queries.problems.size(); ++i) {
+      const ProblemQuery& p = queries.problems[i];
+      if (!joined[i]) joined[i] = grower.joins(graph, p.start, p.goal, p.world.get());
+      (joined[i] ? out.joined : out.unjoined).push_back(p.name);
+    }
   };
   for (int round = 1; round <= queries.problem_rounds; ++round) {
     bool any = false;

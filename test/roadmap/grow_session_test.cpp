@@ -124,6 +124,20 @@ TEST_F(GrowSession, ProblemsNotJoinedAreRetriedRoundAfterRound) {
   EXPECT_EQ(r.unjoined, (std::vector<std::string>{"boxed"}));
 }
 
+TEST_F(GrowSession, ProblemsTheSessionDidNotReachAreReportedAsTheRoadmapHasThem) {
+  queries_.chains.clear();
+  queries_.problems = {{"a", at(0, 0), at(0.05, 0), nullptr}, {"b", at(0.05, 0), at(0.1, 0), nullptr}};
+  ASSERT_TRUE(growRoadmap(world_, params_, graph_, queries_).unjoined.empty());  // both straight edges
+  // Resumed with no time at all: nothing is grown, and both are still joined.
+  queries_.time_s = 1e-12;
+  int reports = 0;
+  const auto r = growRoadmap(world_, params_, graph_, queries_, [&](const Graph&, const GrowStep&) { ++reports; });
+  EXPECT_EQ(r.status, GrowSessionStatus::kTimeUp);
+  EXPECT_EQ(reports, 0);
+  EXPECT_EQ(r.joined, (std::vector<std::string>{"a", "b"}));
+  EXPECT_TRUE(r.unjoined.empty());
+}
+
 TEST_F(GrowSession, AnInvalidProblemEndpointIsRefusedNamingTheProblem) {
   world_.addFixed("wall", geometry::Shape::box({0.01, 0.01, 0.01}), at(0.2, 0.3));
   queries_.chains.clear();

@@ -110,6 +110,11 @@ class RoadmapGrower {
   /// ULoop(q) as above (exposed for tests).
   bool usefulCycle(const Graph& graph, const Configuration& q) const;
 
+  /// Does `graph` join q_start and q_goal -- through vertices and edges valid in
+  /// `problem_world` when it is given -- without growing anything?
+  bool joins(const Graph& graph, const Configuration& q_start, const Configuration& q_goal,
+             const collision::CollisionWorld* problem_world = nullptr) const;
+
  private:
   /// Adds q as a vertex joined to its near vertices by valid straight edges;
   /// returns its id and counts the edges added.
