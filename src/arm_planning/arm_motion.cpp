@@ -86,7 +86,8 @@ ob::PlannerPtr makePlanner(const ob::SpaceInformationPtr& si, const std::string&
 class ArmProblem {
  public:
   ArmProblem(const robot::RobotModel& model, int arm, const Eigen::VectorXd& q_start,
-             const RobotStateValidity& validity, const ArmMotionParams& params, const std::atomic<bool>* cancel)
+             const RobotStateValidity& validity, const ArmMotionParams& params, const std::atomic<bool>* cancel,
+             const RobotMotionCheck& motion)
       : model_(model),
         arm_(arm),
         variables_(model.arm(arm).variables),
@@ -94,6 +95,7 @@ class ArmProblem {
         validity_(validity),
         params_(params),
         cancel_(cancel),
+        motion_(motion),
         t0_(Clock::now()) {
     counted_ = [this](const Eigen::VectorXd& q) {
       checks_.fetch_add(1, std::memory_order_relaxed);
@@ -105,6 +107,14 @@ class ArmProblem {
   int arm() const { return arm_; }
   const ArmMotionParams& params() const { return params_; }
   const RobotStateValidity& validity() const { return counted_; }
+  /// The straight motion q_a -> q_b: the caller's certified check when given, else
+  /// states at params.resolution.
+  JointMotionCheck motion(const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b) const {
+    if (!motion_) return checkJointMotion(model_, arm_, q_a, q_b, counted_, params_.resolution);
+    JointMotionCheck c = motion_(q_a, q_b);
+    checks_.fetch_add(std::uint64_t(std::max(c.checks, 1)), std::memory_order_relaxed);
+    return c;
+  }
   std::uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
@@ -137,10 +147,11 @@ class ArmProblem {
   RobotStateValidity counted_;
   const ArmMotionParams& params_;
   const std::atomic<bool>* cancel_;
+  const RobotMotionCheck& motion_;
   Clock::time_point t0_;
   // Atomic although validity runs on this thread: OMPL's PRM evaluates the
   // termination condition (which reads it) on its solution-checking thread.
-  std::atomic<std::uint64_t> checks_{0};
+  mutable std::atomic<std::uint64_t> checks_{0};
 };
 
 /// OMPL's motion check is our straight segment check, so the planner, the
@@ -169,8 +180,7 @@ class ArmMotionValidator : public ob::MotionValidator {
 
  private:
   JointMotionCheck check(const ob::State* s1, const ob::State* s2) const {
-    return checkJointMotion(problem_.model(), problem_.arm(), problem_.robotVector(s1), problem_.robotVector(s2),
-                            problem_.validity(), problem_.params().resolution);
+    return problem_.motion(problem_.robotVector(s1), problem_.robotVector(s2));
   }
   void count(bool valid) const {
     if (valid)
@@ -204,10 +214,7 @@ ob::RealVectorBounds armBounds(const robot::KinematicChain& chain, const robot::
 /// Every consecutive pair a valid straight motion at the resolution.
 bool pathValid(const ArmProblem& problem, const std::vector<Eigen::VectorXd>& path) {
   for (std::size_t k = 0; k + 1 < path.size(); ++k)
-    if (!checkJointMotion(problem.model(), problem.arm(), path[k], path[k + 1], problem.validity(),
-                          problem.params().resolution)
-             .valid())
-      return false;
+    if (!problem.motion(path[k], path[k + 1]).valid()) return false;
   return true;
 }
 
@@ -238,7 +245,8 @@ ArmMotion finish(ArmMotion m, const ArmProblem& problem, ArmMotionStatus status,
 
 ArmMotion planArmMotion(const robot::RobotModel& model, int arm, const Eigen::VectorXd& q_robot_start,
                         const robot::ArmVector& q_arm_goal, const RobotStateValidity& validity,
-                        const ArmMotionParams& params, const std::atomic<bool>* cancel) {
+                        const ArmMotionParams& params, const std::atomic<bool>* cancel,
+                        const RobotMotionCheck& motion) {
   params.validate();
   REGRIP_CHECK(arm >= 0 && arm < int(model.arms().size()), "no such arm");
   REGRIP_CHECK(q_robot_start.size() == model.variableCount(), "full joint vector expected");
@@ -249,7 +257,7 @@ ArmMotion planArmMotion(const robot::RobotModel& model, int arm, const Eigen::Ve
   REGRIP_CHECK(q_arm_goal.head(dof).allFinite(), "non-finite goal");
   REGRIP_CHECK(validity != nullptr, "no validity callback");
 
-  const ArmProblem problem(model, arm, q_robot_start, validity, params, cancel);
+  const ArmProblem problem(model, arm, q_robot_start, validity, params, cancel, motion);
   robot::ArmVector q_arm_start = robot::ArmVector::Zero();
   for (int i = 0; i < dof; ++i) q_arm_start[i] = q_robot_start[a.variables[i]];
   robot::ArmVector q_goal_arm = robot::ArmVector::Zero();
@@ -266,7 +274,7 @@ ArmMotion planArmMotion(const robot::RobotModel& model, int arm, const Eigen::Ve
 
   // The straight joint motion first: most transits are free, and it is what a
   // planner's path would shortcut to anyway.
-  if (checkJointMotion(model, arm, q_robot_start, q_robot_goal, problem.validity(), params.resolution).valid()) {
+  if (problem.motion(q_robot_start, q_robot_goal).valid()) {
     m.method = ArmMotionMethod::kStraight;
     m.waypoints = {q_robot_start, q_robot_goal};
     return finish(m, problem, ArmMotionStatus::kSolved);

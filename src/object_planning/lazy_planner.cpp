@@ -57,7 +57,7 @@ const char* toString(ObjectPlanStatus s) {
 }
 
 double WorldOracle::firstInvalidFraction(const Configuration& a, const Configuration& b) const {
-  // validFraction is the last valid fraction; the invalid state is one step on.
+  // validFraction ends the motion certified free; the first step not certified ends one step on.
   const double t = world_.validFraction(a, b);
   const int n = stepsFor(world_.metric(), a, b, world_.resolution());
   return std::min(1.0, t + 1.0 / n);

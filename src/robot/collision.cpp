@@ -1,30 +1,15 @@
 #include "regrip/robot/collision.hpp"
 
-#include <fcl/narrowphase/collision.h>
-
 #include <algorithm>
 
+#include "detail/fcl_frame.hpp"
 #include "regrip/core/error.hpp"
 
 namespace regrip::robot {
 
+using detail::fclCollide;
+
 namespace {
-
-inline fcl::Transform3d toFcl(const Frame& X) {
-  fcl::Transform3d T = fcl::Transform3d::Identity();
-  T.linear() = X.R;
-  T.translation() = X.p;
-  return T;
-}
-
-inline bool fclCollide(const fcl::CollisionGeometry<double>* a, const Frame& X_a,
-                       const fcl::CollisionGeometry<double>* b, const Frame& X_b) {
-  // The geometry-level fcl::collide keeps no state: safe from many threads.
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(a, toFcl(X_a), b, toFcl(X_b), request, result);
-  return result.isCollision();
-}
 
 // Bounding sphere of a mesh's vertices (centre of the bounding box; not minimal,
 // only conservative).
@@ -34,6 +19,11 @@ std::pair<Eigen::Vector3d, double> boundingSphere(const geometry::Mesh& m) {
   double r = 0;
   for (const auto& v : m.vertices) r = std::max(r, (v - c).norm());
   return {c, r};
+}
+
+const RobotModel& nonNull(const std::shared_ptr<const RobotModel>& model) {
+  REGRIP_CHECK(model != nullptr, "no robot model");
+  return *model;
 }
 
 }  // namespace
@@ -54,8 +44,7 @@ bool linksCollide(const RobotModel& model, const Workspace& ws, int a, int b) {
 
 RobotCollisionChecker::RobotCollisionChecker(std::shared_ptr<const RobotModel> model,
                                              const collision::CollisionWorld& world)
-    : model_(std::move(model)) {
-  REGRIP_CHECK(model_ != nullptr, "no robot model");
+    : model_(std::move(model)), bounds_(nonNull(model_)) {
   for (const auto& b : world.fixedBodies()) {
     const auto [c, r] = boundingSphere(*b.shape->shape().mesh);
     env_shapes_.push_back(b.shape);

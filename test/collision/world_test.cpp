@@ -49,7 +49,9 @@ TEST(CollisionWorld, MotionThroughAThinWallIsCaughtAtTheResolution) {
   CollisionWorld coarse(Metric(0.01), 0.05);
   coarse.addFixed("sheet", Shape::box({0.002, 1.0, 1.0}), Configuration::identity());
   coarse.setMovable("cube", Shape::box({0.001, 0.001, 0.001}));
-  EXPECT_TRUE(coarse.isMotionValid(at(-0.05), at(0.06)));  // 3 steps jump the sheet: why resolution matters
+  // Sampled at 5 cm, 3 states would jump the sheet; a certified motion is free at
+  // every instant, so the resolution no longer decides whether the sheet is seen.
+  EXPECT_FALSE(coarse.isMotionValid(at(-0.05), at(0.06)));
   EXPECT_FALSE(w.isMotionValid(at(-0.05), at(0.06)));
 }
 
@@ -95,8 +97,11 @@ TEST(CollisionWorld, CountsChecks) {
   (void)w.isValid(at(0.0));
   (void)w.isValid(at(0.0));
   EXPECT_EQ(w.stateChecks(), 2u);
-  (void)w.isMotionValid(at(0.0), at(0.0, 0.01));  // 10 steps of 1 mm: 10 states checked
-  EXPECT_EQ(w.stateChecks(), 12u);
+  // The end state, the 9 states between at the 1 mm resolution, then one state of
+  // the certifier at the start: the wall is 85 mm away, more than the whole 10 mm
+  // motion can bring any point of the cube.
+  (void)w.isMotionValid(at(0.0), at(0.0, 0.01));
+  EXPECT_EQ(w.stateChecks(), 13u);
   EXPECT_EQ(w.motionChecks(), 1u);
   const CollisionWorld copy(w);  // a copy starts its own count
   EXPECT_EQ(copy.stateChecks(), 0u);

@@ -28,7 +28,9 @@ TEST(WorldOracle, FirstInvalidFractionIsWhereTheMotionFirstHitsTheWall) {
   const double t = oracle.firstInvalidFraction(a, b);
   EXPECT_GE(t, t_star - 1e-9);
   EXPECT_LE(t, t_star + step + 1e-9);
-  EXPECT_FALSE(world.isValid(interpolate(a, b, t)));
+  // At t the cube touches the wall (certified motions count a touch as a collision,
+  // docs/collision.md): the step into t is not free, the state before it is.
+  EXPECT_FALSE(world.isMotionValid(interpolate(a, b, t - step), interpolate(a, b, t)));
   EXPECT_TRUE(world.isValid(interpolate(a, b, t - step)));
   // From the other side the wall starts at 0.306: t* = (0.4 - 0.306) / 0.4 = 0.235.
   const double back = oracle.firstInvalidFraction(b, a);

@@ -107,11 +107,15 @@ struct [[nodiscard]] ArmMotion {
 /// which the plan's time parametrization and validator need.
 ///
 /// `validity` is called from this thread only; `cancel`, when given, is polled by the
-/// planner and between shortcut rounds.
+/// planner and between shortcut rounds. `motion`, when given, decides every motion
+/// -- the straight one, the planner's, shortcutting's and the final re-check --
+/// instead of states at params.resolution: give a certified check
+/// (robot::RobotCollisionChecker::certifyMotion) for motions a robot may run.
 /// @throws std::logic_error on a bad arm index, a start vector of the wrong size, or
 ///         non-finite input; InputError from params.validate().
 ArmMotion planArmMotion(const robot::RobotModel& model, int arm, const Eigen::VectorXd& q_robot_start,
                         const robot::ArmVector& q_arm_goal, const RobotStateValidity& validity,
-                        const ArmMotionParams& params = {}, const std::atomic<bool>* cancel = nullptr);
+                        const ArmMotionParams& params = {}, const std::atomic<bool>* cancel = nullptr,
+                        const RobotMotionCheck& motion = nullptr);
 
 }  // namespace regrip::arm_planning

@@ -23,6 +23,15 @@ namespace regrip::arm_planning {
 /// per-thread scratch (a robot::Workspace) in its captures.
 using RobotStateValidity = std::function<bool(const Eigen::VectorXd& q_robot)>;
 
+struct JointMotionCheck;
+
+/// A certified check of the straight joint motion q_a -> q_b from a valid state q_a
+/// (robot::RobotCollisionChecker::certifyMotion; docs/collision.md): valid only when
+/// the motion is free at every instant, not only at sampled states. `checks` counts
+/// the states it visited, first_invalid the fraction where it failed; last_valid is
+/// 0 on failure (no prefix is claimed).
+using RobotMotionCheck = std::function<JointMotionCheck(const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b)>;
+
 /// Number of equal steps that take `q_a` to `q_b` with no coordinate moving more
 /// than `max_step`: ceil(max_i |q_b[i] - q_a[i]| / max_step), at least 1.
 /// @throws std::logic_error when the sizes differ or max_step is not positive.

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "regrip/collision/certified_motion.hpp"
 #include "regrip/core/configuration.hpp"
 #include "regrip/core/metric.hpp"
 #include "regrip/geometry/mesh.hpp"
@@ -29,11 +30,23 @@ class CollisionShape {
   explicit CollisionShape(const geometry::Shape& shape);
   const geometry::Shape& shape() const { return shape_; }
   const fcl::CollisionGeometry<double>* fcl() const { return geom_.get(); }
+  /// A sphere containing the shape, in the shape's frame (broad phase).
+  const Eigen::Vector3d& sphereCenter() const { return sphere_center_; }
+  double sphereRadius() const { return sphere_radius_; }
+  /// How far the shape reaches from its frame's origin [m]: the r of the bound
+  /// |dp| + r dtheta on how far its points move (certified_motion.hpp).
+  double reach() const { return reach_; }
 
  private:
   geometry::Shape shape_;
   std::shared_ptr<const fcl::CollisionGeometry<double>> geom_;
+  Eigen::Vector3d sphere_center_ = Eigen::Vector3d::Zero();
+  double sphere_radius_ = 0, reach_ = 0;
 };
+
+/// FCL's distance between two shapes at the given world poses; <= 0 when they overlap.
+double distance(const CollisionShape& a, const Configuration& X_WA, const CollisionShape& b,
+                const Configuration& X_WB);
 
 /// True when the two shapes at the given world poses overlap (FCL narrow phase).
 bool collide(const CollisionShape& a, const Configuration& X_WA, const CollisionShape& b, const Configuration& X_WB);
@@ -88,13 +101,20 @@ class CollisionWorld {
   /// Is the movable body at X_WM free of every fixed body and inside the workspace?
   bool isValid(const Configuration& X_WM) const { return check(X_WM).valid; }
   StateReport check(const Configuration& X_WM) const;
-  /// Is the straight motion a -> b (core/interpolation.hpp) valid at every step of
-  /// at most `resolution()`? The end state b is checked, a is assumed valid.
-  /// Steps are visited in bisection order, so a collision is usually found early.
+  /// Is the straight motion a -> b (core/interpolation.hpp) free at every instant?
+  /// The states at `resolution()` are checked first (bisection order: a collision is
+  /// refused cheaply); a motion that passes them is then certified
+  /// (certified_motion.hpp; docs/collision.md): FCL distances at states and the bound
+  /// |dp| + r dtheta between them, r the movable body's reach. a is assumed valid.
+  /// Inside the workspace box at both ends, the origin stays inside in between (a
+  /// box is convex).
   bool isMotionValid(const Configuration& a, const Configuration& b) const;
-  /// The largest fraction t in [0, 1] such that every step of a -> b up to t is
-  /// valid (states visited in order from a). 1 means the whole motion is valid.
+  /// The largest fraction t = i / n (n = stepsFor the resolution) such that the motion
+  /// up to t is certified free and its state at t valid. 1: the whole motion is.
   double validFraction(const Configuration& a, const Configuration& b) const;
+  /// The certification's parameters (the clearance below which bodies touch).
+  void setCertifyParams(const CertifyParams& params);
+  const CertifyParams& certifyParams() const { return certify_; }
 
   std::uint64_t stateChecks() const { return state_checks_.load(std::memory_order_relaxed); }
   std::uint64_t motionChecks() const { return motion_checks_.load(std::memory_order_relaxed); }
@@ -107,7 +127,11 @@ class CollisionWorld {
   Body movable_;
   std::set<std::string> allowed_;
   Eigen::Vector3d ws_lo_, ws_hi_;
+  CertifyParams certify_;
   mutable std::atomic<std::uint64_t> state_checks_{0}, motion_checks_{0};
+  /// The motion a -> b in n equal steps, its first `segments` of them: the index of
+  /// the first step not certified free (`segments` when all are).
+  int certifiedSteps(const Configuration& a, const Configuration& b, int n, int segments) const;
 };
 
 }  // namespace regrip::collision

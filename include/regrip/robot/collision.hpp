@@ -17,8 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "regrip/collision/certified_motion.hpp"
 #include "regrip/collision/world.hpp"
 #include "regrip/robot/model.hpp"
+#include "regrip/robot/motion_bounds.hpp"
 #include "regrip/robot/workspace.hpp"
 
 namespace regrip::robot {
@@ -44,6 +46,33 @@ struct [[nodiscard]] CollisionReport {
   std::string str() const { return free ? "free" : a + " with " + b; }
 };
 
+/// A polyline of robot states for the certified motion check: what moves, what is
+/// checked against the object, and how the object moves, per segment.
+struct RobotPath {
+  std::vector<Eigen::VectorXd> q;  ///< states (full joint vectors); segment k is q[k] -> q[k + 1]
+  /// The object's pose at each state, or empty when the object is not checked.
+  std::vector<Configuration> object;
+  /// Per segment: the arms whose touch links may touch the object on it.
+  std::vector<HoldingArms> holding;
+  /// Per segment: the arm that carries the object (its pose follows that arm's tool
+  /// frame rigidly, X_WO = X_WT * X_TO[k]), or -1 when the object rests (it is then
+  /// interpolated between its poses at the segment's ends).
+  std::vector<int> carrier;
+  std::vector<Configuration> X_TO;  ///< per segment: the object in the carrier's tool frame
+  /// The first state is known to be free (a state check passed there): pairs whose
+  /// bodies move on no segment are then not measured at all.
+  bool start_checked = false;
+};
+
+/// What failed a certified check (RobotCollisionChecker::certify).
+struct [[nodiscard]] RobotPathCertification {
+  collision::Certification result;
+  CollisionReport pair;  ///< the pair that failed (free when the path is certified)
+  bool free() const { return result.free; }
+};
+
+class RobotPathSystem;
+
 class RobotCollisionChecker {
  public:
   /// The environment is `world`'s fixed bodies; the held object is its movable body.
@@ -66,6 +95,21 @@ class RobotCollisionChecker {
   /// The robot's links against the environment only (no self, no object).
   CollisionReport checkEnvironment(const Workspace& ws) const;
 
+  /// Certifies every straight segment of `path` (collision/certified_motion.hpp;
+  /// docs/collision.md): the pairs check() tests -- self, environment, the object
+  /// except the holding arms' touch links -- and the object against the environment,
+  /// free at every instant, not only at sampled states. The robot's root is at X_WR.
+  /// @throws std::logic_error on inconsistent sizes.
+  RobotPathCertification certify(const RobotPath& path, const Configuration& X_WR,
+                                 const collision::CertifyParams& params = {}) const;
+  /// One straight joint motion q_a -> q_b from a state that check() passed, with the
+  /// object at rest at X_WO (nullptr: not checked), `holding` arms' touch links
+  /// allowed on it: only the pairs with a moving body are measured.
+  RobotPathCertification certifyMotion(const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,
+                                       const Configuration& X_WR, const Configuration* X_WO, HoldingArms holding,
+                                       const collision::CertifyParams& params = {}) const;
+  const LinkMotionBounds& motionBounds() const { return bounds_; }
+
  private:
   struct Body {
     std::string name;
@@ -75,8 +119,10 @@ class RobotCollisionChecker {
     double radius;
   };
   bool linkHits(const Workspace& ws, int link, const Body& body, const Frame& X_WB, const Eigen::Vector3d& c_W) const;
+  friend class RobotPathSystem;
 
   std::shared_ptr<const RobotModel> model_;
+  LinkMotionBounds bounds_;
   std::shared_ptr<const collision::CollisionShape> object_shape_;  // keeps the held object's FCL geometry alive
   std::vector<std::shared_ptr<const collision::CollisionShape>> env_shapes_;
   std::vector<Body> env_;
