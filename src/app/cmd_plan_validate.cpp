@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "regrip/core/error.hpp"
 #include "regrip/grasps/setup.hpp"
+#include "regrip/manipulation/plan_check.hpp"
 #include "regrip/plan/validate.hpp"
 #include "regrip/scene/scene.hpp"
 
@@ -29,15 +30,14 @@ int planValidate(const PlanValidateOptions& o) {
     const grasps::PuzzleRobot pr = loadRobotOption(pz, o.robot);
     const scene::Problem& problem = pz.problems.get(pl.problem);
     const collision::CollisionWorld world = pz.worldFor(problem);
-    plan::ValidationInputs in{pr.model, pr.X_WR, &world, problem.start, problem.goal, {}, puzzle, problem.name};
-    for (const auto& g : pr.grasps.grasps) in.grasps[g.id] = g.grasp_pose;
-    r = plan::validatePlan(pl, in);
+    r = plan::validatePlan(pl, manipulation::validationInputs(pz, problem, pr, world));
   } catch (const InputError& e) {
     if (!e.file().empty()) throw;
     throw InputError(o.plan, e.field(), e.message());
   }
   if (o.json) {
-    nlohmann::json j{{"valid", r.valid}, {"states_checked", r.states_checked}};
+    nlohmann::json j{
+        {"valid", r.valid}, {"states_checked", r.states_checked}, {"distance_queries", r.distance_queries}};
     if (!r.valid)
       j["violation"] = {{"kind", plan::toString(r.kind)},
                         {"point", r.point},

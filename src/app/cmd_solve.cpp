@@ -1,5 +1,6 @@
 // regrip solve: one manipulation query end to end (paper III-D; docs/architecture.md).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -48,7 +49,15 @@ int solveCommand(const SolveOptions& o) {
   const manipulation::SolveInputs in{pz, problem, robot, qs.graph, qs.zones};
   const auto r = manipulation::solve(in, qs.costs, params);
   if (o.learn) store.saveCosts(qs.costs);  // dead-end bumps and success unbumps persist (paper III-D)
-  if (r.solved() && !o.out.empty()) plan::writePlan(r.plan, o.out);
+  // Only a plan the validator passed is written; a failed query leaves no plan file
+  // behind (not even one of an earlier run under the same name).
+  bool removed_stale = false;
+  if (r.solved() && !o.out.empty()) {
+    plan::writePlan(r.plan, o.out);
+  } else if (!o.out.empty()) {
+    std::error_code ec;
+    removed_stale = std::filesystem::remove(o.out, ec);
+  }
 
   if (o.json) {
     nlohmann::json j{{"status", manipulation::toString(r.outcome.status)},
@@ -65,6 +74,7 @@ int solveCommand(const SolveOptions& o) {
                      {"object_paths_tried", r.outcome.attempts.size()},
                      {"dead_ends", r.dead_ends},
                      {"grasps_tested", r.grasps_tested},
+                     {"plans_refused_by_validation", r.validation_failures},
                      {"plan_points", r.plan.points.size()},
                      {"plan_duration_s", r.plan.points.empty() ? 0.0 : r.plan.points.back().time_from_start},
                      {"plan_file", r.solved() ? o.out : ""},
@@ -82,7 +92,11 @@ int solveCommand(const SolveOptions& o) {
       std::printf("  plan: %zu points, %.1f s of motion%s%s\n", r.plan.points.size(),
                   r.plan.points.back().time_from_start, o.out.empty() ? "" : ", written to ", o.out.c_str());
     else
-      std::printf("  not solved: %s\n", r.outcome.reason.c_str());
+      std::printf("  not solved: %s%s\n", r.outcome.reason.c_str(),
+                  removed_stale ? (" (removed the stale " + o.out + ")").c_str() : "");
+    if (r.validation_failures > 0)
+      std::printf("  %d extracted plan%s refused by the validator and searched past\n", r.validation_failures,
+                  r.validation_failures == 1 ? "" : "s");
     if (o.learn) std::printf("  learned costs saved in %s\n", file.c_str());
   }
   return r.solved() ? 0 : 1;

@@ -23,6 +23,23 @@ using plan::SegmentLabel;
 struct Holder {
   int arm, grasp;
 };
+
+/// The certified motion check of one straight arm motion from a checked state, the
+/// object at rest at X (arm_planning's RobotMotionCheck).
+arm_planning::RobotMotionCheck certifiedMotion(const grasps::GraspChecker& checker, const Configuration& X,
+                                               robot::HoldingArms holding, const collision::CertifyParams& params) {
+  return [&checker, X, holding, params](const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b) {
+    const auto c = checker.collision().certifyMotion(q_a, q_b, checker.robotPose(), &X, holding, params);
+    arm_planning::JointMotionCheck out;
+    out.steps = 1;
+    out.checks = int(std::min<std::uint64_t>(c.result.states, 1u << 30));
+    if (!c.free()) {
+      out.first_invalid = c.result.s;
+      out.last_valid = 0;
+    }
+    return out;
+  };
+}
 using Holders = std::vector<Holder>;
 
 /// Accumulates plan points (full joint vector, object pose, holders) and segments.
@@ -34,7 +51,13 @@ class PlanBuilder {
   const Configuration& object() const { return X_.back(); }
   int last() const { return int(q_.size()) - 1; }
 
+  /// The last point's holders replaced (the point where a gripper has closed).
+  void relabel(const Holders& holders) { holders_.back() = holders; }
+  /// The hold whose switch the next points belong to.
+  void setHold(int hold) { hold_ = hold; }
+  const std::vector<int>& pointHolds() const { return point_hold_; }
   void push(const Eigen::VectorXd& q, const Configuration& X, const Holders& holders) {
+    point_hold_.push_back(hold_);
     q_.push_back(q);
     X_.push_back(X);
     holders_.push_back(holders);
@@ -48,6 +71,41 @@ class PlanBuilder {
   /// A segment from the point `first` to the last point so far (none if empty).
   void segment(SegmentLabel label, int arm, int first) {
     if (last() > first) segments_.push_back({label, checker_.model().arm(arm).name, first, last()});
+  }
+
+  /// Certifies the stretches from point `first` to the last point
+  /// (robot::RobotCollisionChecker::certify; docs/collision.md), as the validator
+  /// reads them: the object carried by an arm that holds at both ends of a stretch,
+  /// at rest otherwise; the touch links of the carriers, and of `gripper_arm` (the
+  /// arm closing onto or opening off the object on this segment, or -1), allowed on it.
+  /// Returns what failed, or an empty string.
+  std::string certify(int first, int gripper_arm, const collision::CertifyParams& params) const {
+    if (last() <= first) return "";
+    robot::RobotPath path;
+    for (int i = first; i <= last(); ++i) {
+      path.q.push_back(q_[i]);
+      path.object.push_back(X_[i]);
+    }
+    for (int i = first; i < last(); ++i) {
+      robot::HoldingArms holding;
+      int carrier = -1;
+      Configuration X_TO;
+      for (const Holder& a : holders_[i])
+        for (const Holder& b : holders_[i + 1])
+          if (a.arm == b.arm && a.grasp == b.grasp) {
+            holding = holding.with(a.arm);
+            if (carrier < 0) {
+              carrier = a.arm;
+              X_TO = checker_.grasps().grasps[a.grasp].grasp_pose.inverse();
+            }
+          }
+      if (gripper_arm >= 0) holding = holding.with(gripper_arm);
+      path.holding.push_back(holding);
+      path.carrier.push_back(carrier);
+      path.X_TO.push_back(X_TO);
+    }
+    const auto c = checker_.collision().certify(path, checker_.robotPose(), params);
+    return c.free() ? "" : c.pair.str();
   }
 
   plan::Plan build(const plan::TimingParams& timing) const {
@@ -75,6 +133,8 @@ class PlanBuilder {
   std::vector<Configuration> X_;
   std::vector<Holders> holders_;
   std::vector<plan::Segment> segments_;
+  std::vector<int> point_hold_;
+  int hold_ = 0;
 };
 
 }  // namespace
@@ -115,12 +175,20 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
 
   PlanBuilder b(checker, params.max_joint_step);
   b.push(checker.homeVariables(), model.at(0.0), {});
+  // Every motion written is certified before the next is planned (docs/collision.md):
+  // a stretch that is not is a failed switch, which the search treats as a dead end.
+  auto certified = [&](int first, int gripper_arm) { return b.certify(first, gripper_arm, params.certify); };
+  auto plan = [&](int arm, const robot::ArmVector& goal, const Configuration& X, robot::HoldingArms holding) {
+    return arm_planning::planArmMotion(robot, arm, b.q(), goal, validAt(X, holding), params.arm, nullptr,
+                                       certifiedMotion(checker, X, holding, params.certify));
+  };
 
-  // Holding, as the validator reads it (docs/formats.md, "Plan validation"): an
-  // arm holds from the point its tool reaches the grasp pose (gripper still open)
-  // until it opens there again, so closing and opening happen while it holds and
-  // only then may its fingers touch the object.
+  // Holding, as the validator reads it (docs/formats.md, "Plan validation"): an arm
+  // holds from the point its gripper has closed to the grasp's opening until the
+  // point before it starts to open; the closing and opening themselves are motions
+  // of a gripper alone, on which its fingers may meet the object.
   for (std::size_t i = 0; i < holds.size(); ++i) {
+    b.setHold(int(i));
     const Hold& h = holds[i];
     const Configuration X = model.at(h.from);
     const int prev = i > 0 ? holds[i - 1].arm : -1;
@@ -142,32 +210,36 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
     // Transit: open to the pre-grasp opening (in place), then the arm to its pre-grasp.
     int first = b.last();
     b.moveTo(withGripper(b.q(), h.arm, g.pre_grasp_opening), before);
-    const auto motion =
-        arm_planning::planArmMotion(robot, h.arm, b.q(), approach.waypoints.front(), validAt(X, held), params.arm);
+    const auto motion = plan(h.arm, approach.waypoints.front(), X, held);
     if (!motion.solved())
       return fail(int(i), std::string("transit to the pre-grasp: ") + arm_planning::toString(motion.status));
     if (motion.method == arm_planning::ArmMotionMethod::kPlanned) ++out.transits_planned;
     for (std::size_t k = 1; k < motion.waypoints.size(); ++k) b.moveTo(motion.waypoints[k], before);
     b.segment(SegmentLabel::kTransit, h.arm, first);
+    if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "transit not certified: " + hit);
 
-    // Approach: straight to the grasp pose; holding from the grasp pose on.
+    // Approach: straight to the grasp pose, the gripper open.
     first = b.last();
     for (std::size_t k = 1; k + 1 < approach.waypoints.size(); ++k)
       b.moveTo(withArm(b.q(), h.arm, approach.waypoints[k]), before);
-    b.push(withArm(b.q(), h.arm, h.q_from), X, both);
+    b.moveTo(withArm(b.q(), h.arm, h.q_from), before);
     b.segment(SegmentLabel::kApproach, h.arm, first);
+    if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "approach not certified: " + hit);
 
-    // Close on the object (with the previous holder: a hand-off, both hold).
+    // Close on the object (with the previous holder: a hand-off, both hold once closed).
     first = b.last();
-    b.moveTo(withGripper(b.q(), h.arm, g.opening), both);
+    b.moveTo(withGripper(b.q(), h.arm, g.opening), before);
+    b.relabel(both);
     b.segment(prev >= 0 ? SegmentLabel::kHandoff : SegmentLabel::kGrasp, h.arm, first);
+    if (const auto hit = certified(first, h.arm); !hit.empty()) return fail(int(i), "closing not certified: " + hit);
 
     if (prev >= 0) {
       // The previous holder opens, retreats and, if it would block the transfer, parks.
       const Hold& ph = holds[i - 1];
       first = b.last();
-      b.moveTo(withGripper(b.q(), prev, grasps[ph.grasp].pre_grasp_opening), both);
+      b.moveTo(withGripper(b.q(), prev, grasps[ph.grasp].pre_grasp_opening), after);
       b.segment(SegmentLabel::kRelease, prev, first);
+      if (const auto hit = certified(first, prev); !hit.empty()) return fail(int(i), "opening not certified: " + hit);
       grasps::RobotContext afterCtx;
       afterCtx.q = b.q();
       afterCtx.holding = robot::HoldingArms::of(h.arm);
@@ -178,6 +250,7 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
       for (std::size_t k = 1; k < retreat.waypoints.size(); ++k)
         b.moveTo(withArm(b.q(), prev, retreat.waypoints[k]), after);
       b.segment(SegmentLabel::kRetreat, prev, first);
+      if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "retreat not certified: " + hit);
       // The search followed this hold with the other arm at home. Where the released
       // arm stands now is checked against every state of the transfer; if it is in
       // the way, it parks at home.
@@ -185,13 +258,13 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
       for (std::size_t k = 1; k < h.track.s.size() && !blocks; ++k)
         blocks = !validAt(model.at(h.track.s[k]), robot::HoldingArms::of(h.arm))(withArm(b.q(), h.arm, h.track.q[k]));
       if (blocks) {
-        const auto park = arm_planning::planArmMotion(robot, prev, b.q(), robot.arm(prev).home,
-                                                      validAt(X, robot::HoldingArms::of(h.arm)), params.arm);
+        const auto park = plan(prev, robot.arm(prev).home, X, robot::HoldingArms::of(h.arm));
         if (!park.solved())
           return fail(int(i), std::string("park of the releasing arm: ") + arm_planning::toString(park.status));
         first = b.last();
         for (std::size_t k = 1; k < park.waypoints.size(); ++k) b.moveTo(park.waypoints[k], after);
         b.segment(SegmentLabel::kPark, prev, first);
+        if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "park not certified: " + hit);
         ++out.parks;
       }
     }
@@ -201,16 +274,18 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
     for (std::size_t k = 1; k < h.track.s.size(); ++k)
       b.push(withArm(b.q(), h.arm, h.track.q[k]), model.at(h.track.s[k]), after);
     b.segment(SegmentLabel::kTransfer, h.arm, first);
+    if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "transfer not certified: " + hit);
   }
 
   // At the goal: the last holder opens, retreats along its retreat line, and parks.
   {
+    const int last_hold = int(holds.size()) - 1;
     const Hold& h = holds.back();
     const Configuration X = b.object();
-    const Holders last{{h.arm, h.grasp}};
     int first = b.last();
-    b.moveTo(withGripper(b.q(), h.arm, grasps[h.grasp].pre_grasp_opening), last);
+    b.moveTo(withGripper(b.q(), h.arm, grasps[h.grasp].pre_grasp_opening), {});
     b.segment(SegmentLabel::kRelease, h.arm, first);
+    if (const auto hit = certified(first, h.arm); !hit.empty()) return fail(last_hold, "opening not certified: " + hit);
     grasps::RobotContext ctx;
     ctx.q = b.q();
     const auto retreat = grasps::followToolLine(checker, gws, h.arm, h.grasp, X, armOf(b.q(), h.arm),
@@ -218,33 +293,34 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
     if (!retreat.acceptable()) {
       // The straight retreat is blocked (an obstacle beside the goal): the open
       // gripper leaves by a planned motion home instead; nothing holds any more.
-      const auto away = arm_planning::planArmMotion(robot, h.arm, b.q(), robot.arm(h.arm).home,
-                                                    validAt(X, robot::HoldingArms::none()), params.arm);
+      const auto away = plan(h.arm, robot.arm(h.arm).home, X, robot::HoldingArms::none());
       if (!away.solved())
-        return fail(int(holds.size()) - 1,
-                    std::string("leaving the object at the goal: the retreat line is blocked and ") +
-                        "no arm motion home was found (" + arm_planning::toString(away.status) +
-                        "; retreat: " + grasps::toString(retreat.status) + " " + retreat.hit.str() + ")");
+        return fail(last_hold, std::string("leaving the object at the goal: the retreat line is blocked and ") +
+                                   "no arm motion home was found (" + arm_planning::toString(away.status) +
+                                   "; retreat: " + grasps::toString(retreat.status) + " " + retreat.hit.str() + ")");
       if (away.method == arm_planning::ArmMotionMethod::kPlanned) ++out.transits_planned;
       first = b.last();
       for (std::size_t k = 1; k < away.waypoints.size(); ++k) b.moveTo(away.waypoints[k], {});
       b.segment(SegmentLabel::kPark, h.arm, first);
+      if (const auto hit = certified(first, -1); !hit.empty()) return fail(last_hold, "park not certified: " + hit);
     } else {
       first = b.last();
       for (std::size_t k = 1; k < retreat.waypoints.size(); ++k)
         b.moveTo(withArm(b.q(), h.arm, retreat.waypoints[k]), {});
       b.segment(SegmentLabel::kRetreat, h.arm, first);
-      const auto park = arm_planning::planArmMotion(robot, h.arm, b.q(), robot.arm(h.arm).home,
-                                                    validAt(X, robot::HoldingArms::none()), params.arm);
+      if (const auto hit = certified(first, -1); !hit.empty()) return fail(last_hold, "retreat not certified: " + hit);
+      const auto park = plan(h.arm, robot.arm(h.arm).home, X, robot::HoldingArms::none());
       if (park.solved()) {
         first = b.last();
         for (std::size_t k = 1; k < park.waypoints.size(); ++k) b.moveTo(park.waypoints[k], {});
         b.segment(SegmentLabel::kPark, h.arm, first);
+        if (const auto hit = certified(first, -1); !hit.empty()) return fail(last_hold, "park not certified: " + hit);
       }
     }
   }
 
   out.plan = b.build(params.timing);
+  out.point_hold = b.pointHolds();
   out.ok = true;
   return out;
 }

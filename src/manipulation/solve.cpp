@@ -6,6 +6,7 @@
 
 #include "regrip/core/error.hpp"
 #include "regrip/core/path.hpp"
+#include "regrip/manipulation/plan_check.hpp"
 #include "regrip/object_planning/object_query.hpp"
 
 namespace regrip::manipulation {
@@ -21,6 +22,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// What the plan solves and for whom (the validator refuses a plan for anything else).
+void fillIdentity(plan::Plan& p, const SolveInputs& in) {
+  p.problem = in.problem.name;
+  p.puzzle = {in.puzzle.scene.name, in.puzzle.scene.geometryHash()};
+  p.robot = in.robot.model->name();
+  p.joint_names = plan::jointNames(*in.robot.model);
+}
+
 /// The query loop's world: the roadmap, the robot and the problem.
 class RobotQueryWorld : public QueryWorld {
  public:
@@ -31,6 +40,7 @@ class RobotQueryWorld : public QueryWorld {
         worlds_(in.puzzle, in.problem),
         // Feasibility in the full environment: the scene and the problem's obstacles.
         checker_(in.robot.model, in.robot.X_WR, worlds_.full, in.robot.grasps),
+        check_(validationInputs(in.puzzle, in.problem, in.robot, worlds_.full)),
         planner_(params.object),
         t0_(Clock::now()) {}
 
@@ -74,6 +84,16 @@ class RobotQueryWorld : public QueryWorld {
     if (!ex.ok) {
       return {false, ex.failure->hold, ex.failure->why};
     }
+    // The plan is reported solved only once the independent validator passes it
+    // (docs/solve.md); a stretch it refuses fails its switch, and the search goes on.
+    fillIdentity(ex.plan, in_);
+    if (params_.extraction.corrupt) params_.extraction.corrupt(ex.plan);
+    const plan::ValidationReport report = plan::validatePlan(ex.plan, check_);
+    if (!report.valid) {
+      const int point = std::clamp(report.point, 0, int(ex.point_hold.size()) - 1);
+      ++validation_failures_;
+      return {false, ex.point_hold.empty() ? 0 : ex.point_hold[point], "the plan failed validation: " + report.str()};
+    }
     plan_ = std::move(ex.plan);
     return {true, -1, ""};
   }
@@ -83,6 +103,7 @@ class RobotQueryWorld : public QueryWorld {
   double elapsed() const override { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
 
   plan::Plan takePlan() { return std::move(plan_); }
+  int validationFailures() const { return validation_failures_; }
 
  private:
   const SolveInputs& in_;
@@ -90,6 +111,8 @@ class RobotQueryWorld : public QueryWorld {
   const SolveParams& params_;
   object_planning::ProblemWorlds worlds_;
   grasps::GraspChecker checker_;
+  plan::ValidationInputs check_;  // points at worlds_.full
+  int validation_failures_ = 0;
   object_planning::LazyPlanner planner_;
   Clock::time_point t0_;
   /// The model of `path`, made on first use (paths are compared exactly: the loop
@@ -124,13 +147,10 @@ SolveResult solve(const SolveInputs& in, roadmap::LearnedCosts& costs, const Sol
     out.grasps_tested += a.grasps_tested;
     if (a.solved) out.switches = a.switches;
   }
+  out.validation_failures = world.validationFailures();
   if (!out.solved()) return out;
   out.plan = world.takePlan();
   plan::Plan& p = out.plan;
-  p.problem = in.problem.name;
-  p.puzzle = {in.puzzle.scene.name, in.puzzle.scene.geometryHash()};
-  p.robot = in.robot.model->name();
-  p.joint_names = plan::jointNames(*in.robot.model);
   p.summary.status = "solved";
   p.summary.puzzle_plan_s = out.puzzle_plan_s;
   p.summary.grasp_selection_s = out.grasp_selection_s;

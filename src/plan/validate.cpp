@@ -1,14 +1,17 @@
 #include "regrip/plan/validate.hpp"
 
-#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 #include "regrip/core/error.hpp"
+#include "regrip/collision/proximity.hpp"
 #include "regrip/core/interpolation.hpp"
+#include "regrip/robot/motion_bounds.hpp"
 #include "regrip/robot/workspace.hpp"
 
 namespace regrip::plan {
@@ -20,7 +23,9 @@ using robot::Frame;
 constexpr const char* kKindNames[] = {"none",         "object_collision", "robot_collision",    "self_collision",
                                       "robot_object", "joint_limit",      "velocity",           "joint_jump",
                                       "not_at_start", "not_at_goal",      "not_held",           "handoff_without_both",
-                                      "regrasp",      "hold_mismatch",    "object_moved_unheld"};
+                                      "regrasp",      "hold_mismatch",    "object_moved_unheld",
+                                      "ends_holding", "gripper_not_closed", "touch",            "gripper_motion",
+                                      "time"};
 
 std::string num(double x) {
   char buf[32];
@@ -35,12 +40,13 @@ fcl::Transform3d toFcl(const Frame& X) {
   return T;
 }
 
-bool fclCollide(const fcl::CollisionGeometry<double>* a, const Frame& X_a, const fcl::CollisionGeometry<double>* b,
-                const Frame& X_b) {
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(a, toFcl(X_a), b, toFcl(X_b), request, result);
-  return result.isCollision();
+// FCL's distance of two geometries; <= 0 when they overlap.
+double fclDistance(const fcl::CollisionGeometry<double>* a, const Frame& X_a, const fcl::CollisionGeometry<double>* b,
+                   const Frame& X_b) {
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::distance(a, toFcl(X_a), b, toFcl(X_b), request, result);
+  return result.min_distance;
 }
 
 // A body of the environment (or the object), with a bounding sphere in its own frame
@@ -68,6 +74,183 @@ Body makeBody(const std::string& name, const collision::CollisionShape& shape, c
 }
 
 double angleBetween(const Configuration& a, const Configuration& b) { return rotationAngle(a.q.inverse() * b.q); }
+
+// The plan's polyline as the certifier sees it (collision/certified_motion.hpp): the
+// object against the scene, every link against the scene, the self-collision
+// pairs, every link against the object -- the validator's own FK and bodies.
+class PlanPath : public collision::CertifiablePath {
+ public:
+  enum class Kind { kObjectScene, kLinkScene, kSelf, kLinkObject };
+  struct Pair {
+    Kind kind;
+    int a, b;  // links or body indices, by kind
+  };
+  struct Stretch {
+    int carrier = -1;                 // arm whose tool carries the object, -1: it rests
+    Configuration X_TO;               // the object in the carrier's tool frame
+    std::vector<char> touch_allowed;  // per arm: its touch links may touch the object
+  };
+
+  PlanPath(const Plan& plan, const robot::RobotModel& model, const Configuration& X_WR, const std::vector<Body>& env,
+           const Body& object, const std::vector<int>& links, const std::vector<std::vector<char>>& touches,
+           std::vector<Stretch> stretches, int segments, bool first_state_only)
+      : plan_(plan),
+        model_(model),
+        X_WR_(X_WR),
+        env_(env),
+        object_(object),
+        touches_(touches),
+        stretches_(std::move(stretches)),
+        segments_(segments),
+        first_only_(first_state_only),
+        bounds_(model),
+        ws_(model) {
+    for (int e = 0; e < int(env.size()); ++e) pairs_.push_back({Kind::kObjectScene, -1, e});
+    for (int l : links)
+      for (int e = 0; e < int(env.size()); ++e) pairs_.push_back({Kind::kLinkScene, l, e});
+    for (const auto& [a, b] : model.selfCollisionPairs()) pairs_.push_back({Kind::kSelf, a, b});
+    for (int l : links) pairs_.push_back({Kind::kLinkObject, l, -1});
+    object_reach_ = object.center_B.norm() + object.radius;
+    delta_.assign(model.links().size(), 0.0);
+  }
+
+  const Pair& pair(int p) const { return pairs_[p]; }
+  int pairCount() const override { return int(pairs_.size()); }
+  int segmentCount() const override { return segments_; }
+  bool checked(int k, int p) const override {
+    const Pair& pr = pairs_[p];
+    if (pr.kind != Kind::kLinkObject) return true;
+    for (std::size_t arm = 0; arm < touches_.size(); ++arm)
+      if (stretches_[k].touch_allowed[arm] && touches_[arm][pr.a]) return false;
+    return true;
+  }
+  bool continuesFrom(int k, int p) const override {
+    const Kind kind = pairs_[p].kind;
+    if (kind != Kind::kObjectScene && kind != Kind::kLinkObject) return true;
+    const Stretch &a = stretches_[k - 1], &b = stretches_[k];
+    return a.carrier == b.carrier &&
+           (a.carrier < 0 || (a.X_TO.p == b.X_TO.p && a.X_TO.q.coeffs() == b.X_TO.q.coeffs()));
+  }
+  double displacement(int k, int p) const override {
+    bounds(k);
+    const Pair& pr = pairs_[p];
+    switch (pr.kind) {
+      case Kind::kObjectScene:
+        return delta_object_;
+      case Kind::kLinkScene:
+        return delta_[pr.a];
+      case Kind::kSelf:
+        return delta_[pr.a] + delta_[pr.b];
+      case Kind::kLinkObject:
+        return delta_[pr.a] + delta_object_;
+    }
+    return std::numeric_limits<double>::infinity();
+  }
+  void setState(int k, double s) override {
+    const Eigen::VectorXd &qa = point(k).positions, &qb = point(k + 1).positions;
+    ws_.q = s >= 1 ? qb : s <= 0 ? qa : Eigen::VectorXd(qa + s * (qb - qa));
+    robot::updateKinematics(model_, X_WR_, ws_);
+    const Stretch& st = stretches_[k];
+    X_WO_ = st.carrier >= 0 ? ws_.X_WL[model_.arm(st.carrier).tip_link] * Frame(st.X_TO)
+                            : Frame(interpolate(point(k).object, point(k + 1).object, s));
+    c_WO_ = X_WO_.p + X_WO_.R * object_.center_B;
+  }
+  double separation(int p, double enough) override {
+    const Pair& pr = pairs_[p];
+    switch (pr.kind) {
+      case Kind::kObjectScene: {
+        const Body& e = env_[pr.b];
+        const double lb = (c_WO_ - (e.X_WB.p + e.X_WB.R * e.center_B)).norm() - object_.radius - e.radius;
+        return lb >= enough ? lb : fclDistance(object_.geom, X_WO_, e.geom, e.X_WB);
+      }
+      case Kind::kLinkScene: {
+        const Body& e = env_[pr.b];
+        return linkTo(pr.a, e.geom, e.X_WB, e.X_WB.p + e.X_WB.R * e.center_B, e.radius, enough);
+      }
+      case Kind::kSelf: {
+        const robot::Link &La = model_.links()[pr.a], &Lb = model_.links()[pr.b];
+        const double lb = (ws_.sphere_W[pr.a] - ws_.sphere_W[pr.b]).norm() - La.sphere_radius - Lb.sphere_radius;
+        if (lb >= enough) return lb;
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto& ga : La.collision)
+          for (const auto& gb : Lb.collision)
+            d = std::min(d, fclDistance(ga.fcl.get(), ws_.X_WL[pr.a] * Frame(ga.X_LG), gb.fcl.get(),
+                                        ws_.X_WL[pr.b] * Frame(gb.X_LG)));
+        return d;
+      }
+      case Kind::kLinkObject:
+        return linkTo(pr.a, object_.geom, X_WO_, c_WO_, object_.radius, enough);
+    }
+    return -1;
+  }
+  std::string pairName(int p) const override {
+    const auto names = bodies(p);
+    return names[0] + " with " + names[1];
+  }
+  std::vector<std::string> bodies(int p) const {
+    const Pair& pr = pairs_[p];
+    const auto& links = model_.links();
+    switch (pr.kind) {
+      case Kind::kObjectScene:
+        return {object_.name, env_[pr.b].name};
+      case Kind::kLinkScene:
+        return {links[pr.a].name, env_[pr.b].name};
+      case Kind::kSelf:
+        return {links[pr.a].name, links[pr.b].name};
+      case Kind::kLinkObject:
+        return {links[pr.a].name, object_.name};
+    }
+    return {"?", "?"};
+  }
+
+ private:
+  const PlanPoint& point(int i) const { return plan_.points[first_only_ ? 0 : i]; }
+
+  // Displacement bounds on stretch k (robot/motion_bounds.hpp): every link's, and
+  // the object's -- carried: as a body of the carrier's tool link; at rest: |dp| + r dtheta.
+  void bounds(int k) const {
+    if (k == bounds_k_) return;
+    bounds_k_ = k;
+    const Eigen::VectorXd dq = (point(k + 1).positions - point(k).positions).cwiseAbs();
+    for (std::size_t l = 0; l < delta_.size(); ++l)
+      if (model_.links()[l].hasCollision()) delta_[l] = bounds_.displacement(int(l), dq);
+    const Stretch& st = stretches_[k];
+    if (st.carrier >= 0) {
+      delta_object_ = bounds_.displacement(model_.arm(st.carrier).tip_link, dq, st.X_TO.p.norm() + object_reach_);
+    } else {
+      const Configuration &a = point(k).object, &b = point(k + 1).object;
+      delta_object_ = (b.p - a.p).norm() + object_reach_ * angleBetween(a, b);
+    }
+  }
+  double linkTo(int link, const fcl::CollisionGeometry<double>* geom, const Frame& X_WB, const Eigen::Vector3d& c_W,
+                double radius, double enough) const {
+    const robot::Link& L = model_.links()[link];
+    const double lb = (ws_.sphere_W[link] - c_W).norm() - L.sphere_radius - radius;
+    if (lb >= enough) return lb;
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& g : L.collision) d = std::min(d, fclDistance(g.fcl.get(), ws_.X_WL[link] * Frame(g.X_LG), geom, X_WB));
+    return d;
+  }
+
+  const Plan& plan_;
+  const robot::RobotModel& model_;
+  Configuration X_WR_;
+  const std::vector<Body>& env_;
+  const Body& object_;
+  const std::vector<std::vector<char>>& touches_;
+  std::vector<Stretch> stretches_;
+  int segments_;
+  bool first_only_;  // one stretch from point 0 to itself: that state alone
+  robot::LinkMotionBounds bounds_;
+  robot::Workspace ws_;
+  std::vector<Pair> pairs_;
+  double object_reach_ = 0;
+  Frame X_WO_;
+  Eigen::Vector3d c_WO_ = Eigen::Vector3d::Zero();
+  mutable int bounds_k_ = -1;
+  mutable std::vector<double> delta_;
+  mutable double delta_object_ = 0;
+};
 
 class Validator {
  public:
@@ -97,23 +280,40 @@ class Validator {
         if (first_hold_ < 0) first_hold_ = int(i);
         last_hold_ = int(i);
       }
+    closingRuns();
   }
 
   ValidationReport run() {
     const int n = int(plan_.points.size());
-    for (int i = 0; i < n; ++i) {
-      if (pointRules(i)) break;
-      if (i > 0 && stretchRules(i)) break;
-      if (collisions(i)) break;
-    }
-    if (report_.valid && first_hold_ < 0) {
-      // Nobody ever holds the object: it stays at the start, which must be the goal.
+    int broken = -1;  // the point of the first rule broken
+    for (int i = 0; i < n && broken < 0; ++i)
+      if (pointRules(i) || (i > 0 && stretchRules(i))) broken = i;
+    // Rules of the whole plan come after every stretch's collisions.
+    if (broken < 0) {
       const PlanPoint& p = plan_.points.back();
-      if (!near(p.object, in_.goal, params_.hold_position_tolerance, params_.hold_angle_tolerance))
+      if (!holds_.back().empty()) {
+        fail(ViolationKind::kEndsHolding, n - 1, p.time_from_start,
+             "the plan ends with arm " + holds_.back().front().hold.arm + " still holding the object",
+             {holds_.back().front().hold.arm, in_.world->movable().name});
+        broken = n;
+      } else if (first_hold_ < 0 &&
+                 !near(p.object, in_.goal, params_.hold_position_tolerance, params_.hold_angle_tolerance)) {
+        // Nobody ever holds the object: it stays at the start, which must be the goal.
         fail(ViolationKind::kNotAtGoal, n - 1, p.time_from_start,
              "nobody ever holds the object, and the goal is elsewhere", {in_.world->movable().name});
+        broken = n;
+      }
     }
+    // Collisions on the stretches that end before the first broken rule's point (all
+    // when none is broken; at point i the rules come before the stretch (i-1, i]):
+    // an earlier collision is the earlier violation.
+    const ValidationReport rule = report_;
+    report_ = ValidationReport{};
+    const int segments = broken < 0 || broken == n ? n - 1 : broken - 1;
+    if (broken != 0 && collisions(segments)) return report_;
+    report_ = rule;
     report_.states_checked = states_;
+    report_.distance_queries = queries_;
     return report_;
   }
 
@@ -142,7 +342,8 @@ class Validator {
         const Hold& h = plan_.points[i].holding[k];
         const std::string field = "points[" + std::to_string(i) + "].holding[" + std::to_string(k) + "]";
         if (model_.armIndex(h.arm) < 0) inputError(field + ".arm", "unknown arm '" + h.arm + "'");
-        if (!in_.grasps.count(h.grasp)) inputError(field + ".grasp", "unknown grasp '" + h.grasp + "'");
+        if (!in_.grasps.count(h.grasp) || !in_.grasp_openings.count(h.grasp))
+          inputError(field + ".grasp", "unknown grasp '" + h.grasp + "'");
       }
   }
 
@@ -165,9 +366,50 @@ class Validator {
     robot::updateKinematics(model_, in_.X_WR, ws_);
   }
   Configuration toolPose(int arm) const { return ws_.X_WL[model_.arm(arm).tip_link].configuration(); }
+  bool holdsAt(int i, int arm) const {
+    for (const auto& h : holds_[i])
+      if (h.arm == arm) return true;
+    return false;
+  }
+  const ArmHold* holdOf(int i, int arm) const {
+    for (const auto& h : holds_[i])
+      if (h.arm == arm) return &h;
+    return nullptr;
+  }
+  // Whether only `arm`'s gripper joint changes on the stretch (i-1, i].
+  bool gripperOnly(int i, int arm) const {
+    const int g = model_.arm(arm).gripper_variable;
+    if (g < 0) return false;
+    const Eigen::VectorXd d = plan_.points[i].positions - plan_.points[i - 1].positions;
+    for (int v = 0; v < d.size(); ++v)
+      if (v != g && d[v] != 0) return false;
+    return d[g] != 0;
+  }
 
-  // Point rules at point i: joint limits, who holds, the object at start / goal, the
-  // held object at tool pose * grasp^-1.
+  // The closing and opening motions (docs/formats.md, "Plan validation"): a run of
+  // stretches on which only one arm's gripper moves, ending where that arm begins to
+  // hold or starting where it stops. On them its touch links may touch the object:
+  // they close onto it (the touch rule judges where they end) or open off it.
+  void closingRuns() {
+    const int n = int(plan_.points.size());
+    touch_allowed_.assign(std::max(n - 1, 0), std::vector<char>(model_.arms().size(), 0));
+    for (int arm = 0; arm < int(model_.arms().size()); ++arm) {
+      for (int i = 1; i < n;) {
+        if (!gripperOnly(i, arm)) {
+          ++i;
+          continue;
+        }
+        int j = i;  // the run is the stretches (i-1, i] .. (j-1, j]
+        while (j + 1 < n && gripperOnly(j + 1, arm)) ++j;
+        if (holdsAt(j, arm) || holdsAt(i - 1, arm))
+          for (int k = i; k <= j; ++k) touch_allowed_[k - 1][arm] = 1;
+        i = j + 1;
+      }
+    }
+  }
+
+  // Point rules at point i: joint limits, who holds, the gripper closed, the object
+  // at start / goal, the held object at tool pose * grasp^-1, the touch where a hold begins.
   bool pointRules(int i) {
     const PlanPoint& p = plan_.points[i];
     const double t = p.time_from_start;
@@ -182,6 +424,10 @@ class Validator {
             {J.name});
     }
     const std::string object = in_.world->movable().name;
+    const Eigen::Vector3d &lo = in_.world->workspaceMin(), &hi = in_.world->workspaceMax();
+    if ((p.object.p.array() < lo.array()).any() || (p.object.p.array() > hi.array()).any())
+      return fail(ViolationKind::kObjectCollision, i, t, "the object " + object + " leaves the workspace bounds",
+                  {object, "workspace bounds"});
     const bool before = first_hold_ < 0 || i < first_hold_, after = first_hold_ >= 0 && i > last_hold_;
     if (before && !near(p.object, in_.start, params_.hold_position_tolerance, params_.hold_angle_tolerance))
       return fail(ViolationKind::kNotAtStart, i, t,
@@ -198,49 +444,122 @@ class Validator {
                   "nobody holds the object between the first grasp (point " + std::to_string(first_hold_) +
                       ") and the last release (point " + std::to_string(last_hold_) + ")",
                   {object});
-    if (!holds_[i].empty()) {
-      setState(p.positions);
-      for (const auto& h : holds_[i]) {
-        const Configuration X_WO = toolPose(h.arm) * h.X_OT.inverse();
-        const double dp = (X_WO.p - p.object.p).norm(), da = angleBetween(X_WO, p.object);
-        if (dp > params_.hold_position_tolerance || da > params_.hold_angle_tolerance)
-          return fail(ViolationKind::kHoldMismatch, i, t,
-                      "arm " + h.hold.arm + " holds the object with grasp " + h.hold.grasp + ", but the object is " +
-                          num(dp * 1e3) + " mm, " + num(da * 180 / M_PI) + " deg from tool pose * grasp^-1",
-                      {h.hold.arm, h.hold.grasp, object});
+    if (holds_[i].empty()) return false;
+    setState(p.positions);
+    for (const auto& h : holds_[i]) {
+      const robot::Arm& arm = model_.arm(h.arm);
+      if (arm.gripper_variable >= 0) {
+        const double opening = p.positions[arm.gripper_variable] / arm.joint_per_opening;
+        const double want = in_.grasp_openings.at(h.hold.grasp);
+        if (std::abs(opening - want) > params_.opening_tolerance)
+          return fail(ViolationKind::kGripperNotClosed, i, t,
+                      "arm " + h.hold.arm + " holds the object with grasp " + h.hold.grasp + ", but its gripper is " +
+                          num(opening * 1e3) + " mm open (the grasp closes to " + num(want * 1e3) + " mm)",
+                      {h.hold.arm, h.hold.grasp});
       }
+      const Configuration X_WO = toolPose(h.arm) * h.X_OT.inverse();
+      const double dp = (X_WO.p - p.object.p).norm(), da = angleBetween(X_WO, p.object);
+      if (dp > params_.hold_position_tolerance || da > params_.hold_angle_tolerance)
+        return fail(ViolationKind::kHoldMismatch, i, t,
+                    "arm " + h.hold.arm + " holds the object with grasp " + h.hold.grasp + ", but the object is " +
+                        num(dp * 1e3) + " mm, " + num(da * 180 / M_PI) + " deg from tool pose * grasp^-1",
+                    {h.hold.arm, h.hold.grasp, object});
+      if ((i == 0 || !holdsAt(i - 1, h.arm)) && touchRule(i, h)) return true;
     }
     return false;
   }
 
-  // Rules of the stretch (i-1, i]: regrasp, hand-off, the object at rest, joint jump, velocity.
+  // Where arm h.arm begins to hold: every fingertip (touch link) within max_gap of
+  // the object, none sunk deeper than max_depth (FCL's contact depth).
+  bool touchRule(int i, const ArmHold& h) {
+    const Frame X_WO(plan_.points[i].object);
+    for (int l : model_.arm(h.arm).touch_links) {
+      const robot::Link& L = model_.links()[l];
+      if (!L.hasCollision()) continue;
+      double gap = std::numeric_limits<double>::infinity(), depth = 0;
+      for (const auto& g : L.collision) {
+        const collision::Proximity pr =
+            collision::proximity(*g.fcl, (ws_.X_WL[l] * Frame(g.X_LG)).configuration(), *object_.geom,
+                                 X_WO.configuration());
+        gap = std::min(gap, pr.distance);
+        depth = std::max(depth, pr.depth);
+      }
+      if (gap > in_.touch_max_gap)
+        return fail(ViolationKind::kTouch, i, plan_.points[i].time_from_start,
+                    "arm " + h.hold.arm + " begins to hold with grasp " + h.hold.grasp + ", but fingertip " + L.name +
+                        " is " + num(gap * 1e3) + " mm from the object (at most " + num(in_.touch_max_gap * 1e3) +
+                        " mm)",
+                    {L.name, object_.name});
+      if (depth > in_.touch_max_depth)
+        return fail(ViolationKind::kTouch, i, plan_.points[i].time_from_start,
+                    "arm " + h.hold.arm + " begins to hold with grasp " + h.hold.grasp + ", but fingertip " + L.name +
+                        " sinks " + num(depth * 1e3) + " mm into the object (at most " +
+                        num(in_.touch_max_depth * 1e3) + " mm)",
+                    {L.name, object_.name});
+    }
+    return false;
+  }
+
+  // The arms holding at both ends of the stretch (i-1, i]: they carry the object.
+  std::vector<ArmHold> carried(int i) const {
+    std::vector<ArmHold> out;
+    for (const auto& x : holds_[i - 1])
+      for (const auto& y : holds_[i])
+        if (x.arm == y.arm) out.push_back(y);
+    return out;
+  }
+
+  // Rules of the stretch (i-1, i]: time, regrasp, hand-off, the object at rest, the
+  // grippers, joint jump, velocity.
   bool stretchRules(int i) {
     const PlanPoint &a = plan_.points[i - 1], &b = plan_.points[i];
     const double t = b.time_from_start;
     const std::string object = in_.world->movable().name;
     const auto &ha = holds_[i - 1], &hb = holds_[i];
-    bool common = false;
+    const double dt = b.time_from_start - a.time_from_start;
+    if (!(dt > 0))
+      return fail(ViolationKind::kTime, i, t,
+                  "time does not advance from point " + std::to_string(i - 1) + " (" + num(a.time_from_start) +
+                      " s) to point " + std::to_string(i) + " (" + num(b.time_from_start) + " s)",
+                  {});
     for (const auto& x : ha)
-      for (const auto& y : hb)
-        if (x.arm == y.arm) {
-          if (x.hold.grasp != y.hold.grasp)
-            return fail(ViolationKind::kRegrasp, i, t,
-                        "arm " + x.hold.arm + " changes its grasp from " + x.hold.grasp + " to " + y.hold.grasp +
-                            " without letting go",
-                        {x.hold.arm, x.hold.grasp, y.hold.grasp});
-          common = true;
-        }
-    if (!ha.empty() && !hb.empty() && !common)
+      if (const ArmHold* y = holdOf(i, x.arm); y && x.hold.grasp != y->hold.grasp)
+        return fail(ViolationKind::kRegrasp, i, t,
+                    "arm " + x.hold.arm + " changes its grasp from " + x.hold.grasp + " to " + y->hold.grasp +
+                        " without letting go",
+                    {x.hold.arm, x.hold.grasp, y->hold.grasp});
+    const std::vector<ArmHold> carriers = carried(i);
+    if (!ha.empty() && !hb.empty() && carriers.empty())
       return fail(ViolationKind::kHandoffWithoutBoth, i, t,
                   "the object passes from arm " + ha.front().hold.arm + " to arm " + hb.front().hold.arm +
                       " without a point where both hold it",
                   {ha.front().hold.arm, hb.front().hold.arm, object});
-    if ((ha.empty() || hb.empty()) && !near(a.object, b.object, params_.rest_tolerance, params_.rest_tolerance))
+    if (carriers.empty() && !near(a.object, b.object, params_.rest_tolerance, params_.rest_tolerance))
       return fail(ViolationKind::kObjectMovedUnheld, i, t,
                   "the object moves " + num((a.object.p - b.object.p).norm() * 1e3) + " mm, " +
-                      num(angleBetween(a.object, b.object) * 180 / M_PI) + " deg while nobody holds it",
+                      num(angleBetween(a.object, b.object) * 180 / M_PI) + " deg while no arm holds it throughout",
                   {object});
-    const double dt = b.time_from_start - a.time_from_start;
+    // A gripper moves only where its arm takes or lets go of the object (or is free
+    // of it), never while it holds; an arm takes or lets go standing still; two arms
+    // that hold at once do not move (no closed-chain motion on a straight joint line).
+    for (int arm = 0; arm < int(model_.arms().size()); ++arm) {
+      const robot::Arm& A = model_.arm(arm);
+      const bool at_a = holdsAt(i - 1, arm), at_b = holdsAt(i, arm);
+      const bool arm_moves = std::any_of(A.variables.begin(), A.variables.end(),
+                                         [&](int v) { return a.positions[v] != b.positions[v]; });
+      const bool gripper_moves =
+          A.gripper_variable >= 0 && a.positions[A.gripper_variable] != b.positions[A.gripper_variable];
+      if (at_a && at_b && gripper_moves)
+        return fail(ViolationKind::kGripperMotion, i, t, "arm " + A.name + "'s gripper moves while it holds the object",
+                    {A.name});
+      if (at_a != at_b && arm_moves)
+        return fail(ViolationKind::kGripperMotion, i, t,
+                    "arm " + A.name + " moves while it " + (at_b ? "takes" : "lets go of") + " the object",
+                    {A.name});
+      if (at_a && at_b && carriers.size() > 1 && arm_moves)
+        return fail(ViolationKind::kGripperMotion, i, t,
+                    "arm " + A.name + " moves while two arms hold the object", {A.name, object});
+    }
     for (std::size_t j = 0; j < model_.joints().size(); ++j) {
       const robot::Joint& J = model_.joints()[j];
       if (J.type == robot::JointType::kFixed) continue;
@@ -251,102 +570,73 @@ class Validator {
                     "joint " + J.name + " moves " + num(dq) + " between points " + std::to_string(i - 1) + " and " +
                         std::to_string(i) + " (at most " + num(params_.max_joint_jump) + ")",
                     {J.name});
-      if (std::isfinite(J.velocity) && dq > 0 && (dt <= 0 || dq / dt > (1 + params_.velocity_tolerance) * J.velocity))
+      if (std::isfinite(J.velocity) && dq > 0 && dq / dt > (1 + params_.velocity_tolerance) * J.velocity)
         return fail(ViolationKind::kVelocity, i, t,
-                    "joint " + J.name + " needs " + (dt > 0 ? num(dq / dt) : std::string("infinite speed")) +
-                        " between points " + std::to_string(i - 1) + " and " + std::to_string(i) + ", its limit is " +
-                        num(J.velocity),
+                    "joint " + J.name + " needs " + num(dq / dt) + " between points " + std::to_string(i - 1) +
+                        " and " + std::to_string(i) + ", its limit is " + num(J.velocity),
                     {J.name});
     }
     return false;
   }
 
-  // Collisions at point 0, or at every subdivided state of the stretch (i-1, i].
-  bool collisions(int i) {
-    const PlanPoint& b = plan_.points[i];
-    if (i == 0) return stateCollides(b.positions, b.object, holds_[0], 0, b.time_from_start);
-    const PlanPoint& a = plan_.points[i - 1];
-    // Arms holding at both ends carry the object in between; the others let it be.
-    std::vector<ArmHold> carried;
-    for (const auto& x : holds_[i - 1])
-      for (const auto& y : holds_[i])
-        if (x.arm == y.arm) carried.push_back(y);
-    const Metric& metric = in_.world->metric();
-    const double dq = (b.positions - a.positions).cwiseAbs().maxCoeff();
-    const int steps = std::max({1, int(std::ceil(dq / params_.max_joint_step)),
-                                stepsFor(metric, a.object, b.object, in_.world->resolution())});
-    for (int k = 1; k <= steps; ++k) {
-      const double s = double(k) / steps;
-      const Eigen::VectorXd q =
-          k == steps ? b.positions : Eigen::VectorXd(a.positions + s * (b.positions - a.positions));
-      const double t = a.time_from_start + s * (b.time_from_start - a.time_from_start);
-      Configuration X_WO = interpolate(a.object, b.object, s);
-      if (k < steps && !carried.empty()) {
-        setState(q);
-        X_WO = toolPose(carried.front().arm) * carried.front().X_OT.inverse();
-        for (std::size_t c = 1; c < carried.size(); ++c) {
-          const Configuration other = toolPose(carried[c].arm) * carried[c].X_OT.inverse();
-          if ((other.p - X_WO.p).norm() > params_.hold_position_tolerance ||
-              angleBetween(other, X_WO) > params_.hold_angle_tolerance)
-            return fail(ViolationKind::kHoldMismatch, i, t,
-                        "arms " + carried.front().hold.arm + " and " + carried[c].hold.arm +
-                            " both hold the object but move apart between points " + std::to_string(i - 1) + " and " +
-                            std::to_string(i),
-                        {carried.front().hold.arm, carried[c].hold.arm, in_.world->movable().name});
+  // Certified collisions on the first `segments` stretches (point 0 alone when 0).
+  bool collisions(int segments) {
+    const bool first_only = segments == 0;
+    std::vector<PlanPath::Stretch> stretches;
+    for (int k = 0; k < std::max(segments, 1); ++k) {
+      PlanPath::Stretch st;
+      st.touch_allowed.assign(model_.arms().size(), 0);
+      if (!first_only) {
+        const auto carriers = carried(k + 1);
+        if (!carriers.empty()) {
+          st.carrier = carriers.front().arm;
+          st.X_TO = carriers.front().X_OT.inverse();
         }
+        for (const auto& c : carriers) st.touch_allowed[c.arm] = 1;
+        for (std::size_t arm = 0; arm < model_.arms().size(); ++arm)
+          if (touch_allowed_[k][arm]) st.touch_allowed[arm] = 1;
+      } else {
+        // A plan of one point: its state alone, as a stretch that goes nowhere.
+        for (const auto& h : holds_[0]) st.touch_allowed[h.arm] = 1;
       }
-      if (stateCollides(q, X_WO, k == steps ? holds_[i] : carried, i, t)) return true;
+      stretches.push_back(std::move(st));
     }
-    return false;
-  }
-
-  bool linkHits(int link, const Body& body, const Frame& X_WB) const {
-    const robot::Link& L = model_.links()[link];
-    const double r = L.sphere_radius + body.radius;
-    if ((ws_.sphere_W[link] - (X_WB.p + X_WB.R * body.center_B)).squaredNorm() > r * r) return false;
-    for (const auto& prim : L.collision)
-      if (fclCollide(prim.fcl.get(), ws_.X_WL[link] * Frame(prim.X_LG), body.geom, X_WB)) return true;
-    return false;
-  }
-
-  bool linksHit(int a, int b) const {
-    const robot::Link &La = model_.links()[a], &Lb = model_.links()[b];
-    const double r = La.sphere_radius + Lb.sphere_radius;
-    if ((ws_.sphere_W[a] - ws_.sphere_W[b]).squaredNorm() > r * r) return false;
-    for (const auto& pa : La.collision)
-      for (const auto& pb : Lb.collision)
-        if (fclCollide(pa.fcl.get(), ws_.X_WL[a] * Frame(pa.X_LG), pb.fcl.get(), ws_.X_WL[b] * Frame(pb.X_LG)))
-          return true;
-    return false;
-  }
-
-  bool stateCollides(const Eigen::VectorXd& q, const Configuration& X_WO, const std::vector<ArmHold>& holders, int i,
-                     double t) {
-    ++states_;
-    const std::string& object = in_.world->movable().name;
-    const collision::StateReport o = in_.world->check(X_WO);
-    if (!o.valid)
-      return fail(ViolationKind::kObjectCollision, i, t, "the object " + object + " hits " + o.hit, {object, o.hit});
-    setState(q);
-    const auto& links = model_.links();
-    for (int l : links_)
-      for (const auto& body : env_)
-        if (linkHits(l, body, body.X_WB))
-          return fail(ViolationKind::kRobotCollision, i, t, "link " + links[l].name + " hits " + body.name,
-                      {links[l].name, body.name});
-    for (const auto& [a, b] : model_.selfCollisionPairs())
-      if (linksHit(a, b))
-        return fail(ViolationKind::kSelfCollision, i, t, "link " + links[a].name + " hits link " + links[b].name,
-                    {links[a].name, links[b].name});
-    const Frame X_WO_frame(X_WO);
-    for (int l : links_) {
-      bool touch = false;
-      for (const auto& h : holders) touch = touch || touches_[h.arm][l];
-      if (!touch && linkHits(l, object_, X_WO_frame))
-        return fail(ViolationKind::kRobotObject, i, t, "link " + links[l].name + " hits the object " + object,
-                    {links[l].name, object});
+    PlanPath path(plan_, model_, in_.X_WR, env_, object_, links_, touches_, std::move(stretches),
+                  std::max(segments, 1), first_only);
+    const collision::Certification c = collision::certifyPath(path, params_.certify);
+    states_ = c.states;
+    queries_ = c.queries;
+    if (c.free) return false;
+    const int i = first_only ? 0 : c.s > 0 ? c.segment + 1 : c.segment;
+    const PlanPoint &a = plan_.points[first_only ? 0 : c.segment], &b = plan_.points[first_only ? 0 : c.segment + 1];
+    const double t = a.time_from_start + c.s * (b.time_from_start - a.time_from_start);
+    const auto names = path.bodies(c.pair);
+    const std::string where = c.unresolved ? " could not be certified apart" : " hits ";
+    std::string what;
+    ViolationKind kind = ViolationKind::kNone;
+    switch (path.pair(c.pair).kind) {
+      case PlanPath::Kind::kObjectScene:
+        kind = ViolationKind::kObjectCollision;
+        what = "the object " + names[0] + where + names[1];
+        break;
+      case PlanPath::Kind::kLinkScene:
+        kind = ViolationKind::kRobotCollision;
+        what = "link " + names[0] + where + names[1];
+        break;
+      case PlanPath::Kind::kSelf:
+        kind = ViolationKind::kSelfCollision;
+        what = "link " + names[0] + where + "link " + names[1];
+        break;
+      case PlanPath::Kind::kLinkObject:
+        kind = ViolationKind::kRobotObject;
+        what = "link " + names[0] + where + "the object " + names[1];
+        break;
     }
-    return false;
+    if (!c.unresolved) what += " (" + num(std::max(c.separation, 0.0) * 1e3) + " mm apart at the checked state)";
+    fail(kind, i, t, what, names);
+    report_.states_checked = states_;
+    report_.distance_queries = queries_;
+    return true;
   }
 
   const Plan& plan_;
@@ -359,8 +649,10 @@ class Validator {
   std::vector<int> links_;
   std::vector<std::vector<char>> touches_;  // [arm][link]
   std::vector<std::vector<ArmHold>> holds_;
+  std::vector<std::vector<char>> touch_allowed_;  // [stretch][arm]: closing or opening onto the object
   int first_hold_ = -1, last_hold_ = -1;
   std::size_t states_ = 0;
+  std::uint64_t queries_ = 0;
   ValidationReport report_;
 };
 
@@ -376,7 +668,9 @@ void checkPuzzle(const Plan& plan, const PuzzleIdentity& puzzle) {
 const char* toString(ViolationKind kind) { return kKindNames[int(kind)]; }
 
 std::string ValidationReport::str() const {
-  if (valid) return "valid (" + std::to_string(states_checked) + " states checked)";
+  if (valid)
+    return "valid: certified free between points (" + std::to_string(states_checked) + " states, " +
+           std::to_string(distance_queries) + " distance queries)";
   std::string s = "invalid at t = " + num(time_from_start) + " s (point " + std::to_string(point) +
                   "): " + toString(kind) + ": " + what;
   if (!bodies.empty()) {
@@ -388,7 +682,8 @@ std::string ValidationReport::str() const {
 }
 
 void ValidationParams::validate() const {
-  for (double v : {max_joint_step, max_joint_jump, hold_position_tolerance, hold_angle_tolerance, rest_tolerance,
+  certify.validate();
+  for (double v : {opening_tolerance, max_joint_jump, hold_position_tolerance, hold_angle_tolerance, rest_tolerance,
                    limit_tolerance, velocity_tolerance})
     REGRIP_CHECK(v > 0 && std::isfinite(v), "validation parameters must be positive and finite");
 }

@@ -79,8 +79,14 @@ TEST_F(SolveCli, AnUnreachableProblemEndsWithStatusOneAndAReason) {
                                    << "urdf: " << (robots / "pr2_arms.urdf").string() << "\n"
                                    << "groups: " << (robots / "groups.yaml").string() << "\n"
                                    << "base_pose: {p: [0.0, 3.55, -0.69], rpy: [0.0, 0.0, -1.5707963267948966]}\n";
-  const auto r = run(dir_ / "cache", "solve --puzzle " + pz.string() + " --problem change --time 60");
+  // A plan file of an earlier run under the name given: a failed query must not leave
+  // it there to be taken for its answer.
+  const fs::path stale = dir_ / "plan.json";
+  std::ofstream(stale) << "{}";
+  const auto r =
+      run(dir_ / "cache", "solve --puzzle " + pz.string() + " --problem change --time 60 -o " + stale.string());
   EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_FALSE(fs::exists(stale)) << r.out;
   EXPECT_NE(r.out.find("not solved:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("out of reach"), std::string::npos) << r.out;  // the reason names why grasps failed
 }

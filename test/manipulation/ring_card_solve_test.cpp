@@ -8,6 +8,7 @@
 #include "regrip/grasps/feasibility.hpp"
 #include "regrip/grasps/setup.hpp"
 #include "regrip/grasps/zones.hpp"
+#include "regrip/manipulation/plan_check.hpp"
 #include "regrip/manipulation/solve.hpp"
 #include "regrip/object_planning/object_query.hpp"
 #include "regrip/ompl_support/seed.hpp"
@@ -82,16 +83,7 @@ class RingCardRobotSolve : public ::testing::Test {
     const grasps::PuzzleRobot& pr = robot ? *robot : front().robot;
     const scene::Problem& problem = puzzle_->problems.get(name);
     const auto world = puzzle_->worldFor(problem);
-    plan::ValidationInputs in;
-    in.model = pr.model;
-    in.X_WR = pr.X_WR;
-    in.world = &world;
-    in.start = problem.start;
-    in.goal = problem.goal;
-    for (const auto& g : pr.grasps.grasps) in.grasps[g.id] = g.grasp_pose;
-    in.puzzle = {puzzle_->scene.name, puzzle_->scene.geometryHash()};
-    in.problem = problem.name;
-    return plan::validatePlan(p, in);
+    return plan::validatePlan(p, validationInputs(*puzzle_, problem, pr, world));
   }
 
   static scene::Puzzle* puzzle_;
@@ -138,6 +130,47 @@ TEST_P(EveryProblem, IsSolvedAndItsPlanValidates) {
 
 INSTANTIATE_TEST_SUITE_P(RingCard, EveryProblem, ::testing::Values("change", "flip", "dhook", "change_obstacle"),
                          [](const auto& info) { return std::string(info.param); });
+
+// A fault injected into what extraction writes: the object lifted 5 cm out of the
+// gripper at one held point, as a bug in the carry would. solve must refuse it with
+// its own validator and search on, never report it solved.
+void liftAHeldPoint(plan::Plan& p) {
+  for (auto& pt : p.points)
+    if (!pt.holding.empty()) {
+      pt.object.p.z() += 0.05;
+      return;
+    }
+}
+
+TEST_F(RingCardRobotSolve, APlanCorruptedOnceIsRefusedAndTheSearchFindsAnother) {
+  SolveParams params;
+  int extractions = 0;
+  params.extraction.corrupt = [&extractions](plan::Plan& p) {
+    if (extractions++ == 0) liftAHeldPoint(p);
+  };
+  const auto r = solveProblem("change", params);
+  ASSERT_TRUE(r.solved()) << r.outcome.reason;
+  EXPECT_EQ(r.validation_failures, 1);
+  EXPECT_GE(extractions, 2);  // the refused one and the one reported
+  const auto v = validate(r.plan, "change");
+  EXPECT_TRUE(v.valid) << v.str();
+}
+
+TEST_F(RingCardRobotSolve, APlanCorruptedEveryTimeIsNeverReportedSolved) {
+  SolveParams params;
+  params.loop.max_object_paths = 2;
+  int extractions = 0;
+  params.extraction.corrupt = [&extractions](plan::Plan& p) {
+    ++extractions;
+    liftAHeldPoint(p);
+  };
+  const auto r = solveProblem("change", params);
+  EXPECT_FALSE(r.solved());
+  EXPECT_GE(extractions, 1);
+  EXPECT_EQ(r.validation_failures, extractions);
+  EXPECT_TRUE(r.plan.points.empty());
+  EXPECT_NE(r.outcome.reason.find("validation"), std::string::npos) << r.outcome.reason;
+}
 
 TEST_F(RingCardRobotSolve, MAllAndMEightBothSolveChange) {
   SolveParams all;

@@ -36,7 +36,12 @@ struct Setup {
     in.world = &world;
     in.start = problem.start;
     in.goal = problem.goal;
-    for (const auto& g : pr.grasps.grasps) in.grasps[g.id] = g.grasp_pose;
+    for (const auto& g : pr.grasps.grasps) {
+      in.grasps[g.id] = g.grasp_pose;
+      in.grasp_openings[g.id] = g.opening;
+    }
+    in.touch_max_gap = pr.grasps.touch.max_gap;
+    in.touch_max_depth = pr.grasps.touch.max_depth;
     in.puzzle = {pz.scene.name, pz.scene.geometryHash()};
     in.problem = problem.name;
   }
@@ -192,6 +197,7 @@ struct BuildOptions {
   /// away from the left palm (whose side face the right palm's is flush with otherwise).
   double right_away = 0;
   bool swing_out = true;  ///< the left arm swings out before parking (else it sweeps into the right palm)
+  double left_close = 0.03;  ///< [m]: the opening the left gripper closes to on the box (the grasp's: 0.03)
   bool strict = true;     ///< fail the test on any IK failure
 };
 
@@ -211,7 +217,7 @@ inline Plan buildHandoffPlan(const BuildOptions& o = {}) {
   b.gripper(SL::kTransit, L, 0.06);
   b.jointMove(SL::kTransit, L, b.ik(L, pre(X_grasp_L_low, 0.08)));
   b.toolMove(SL::kApproach, L, X_grasp_L_low);
-  b.gripper(SL::kGrasp, L, 0.03, "side");
+  b.gripper(SL::kGrasp, L, o.left_close, "side");
   // Carry to the middle, lifting 5 cm.
   const Configuration H(Eigen::Vector3d(0.55, 0.0, 0.85), Eigen::Quaterniond::Identity());
   b.toolMove(SL::kTransfer, L, H * b.graspPose("side"));

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "plan/plan_fixture.hpp"
+#include "regrip/collision/proximity.hpp"
 #include "regrip/core/error.hpp"
 
 namespace regrip::plan::test {
@@ -80,6 +81,8 @@ TEST(ValidatePlan, OnlyTheHoldingArmsFingersMayTouchTheObject) {
   ValidationInputs in = Setup::get().in;
   const Configuration deep(Eigen::Vector3d(0.04, 0, 0), Eigen::Quaterniond::Identity());
   in.grasps["side_deep"] = deep;
+  in.grasp_openings["side_deep"] = in.grasp_openings.at("side");
+  in.touch_max_depth = 1.0;  // the fingers sink into the box at this grasp: not what this test is about
   Plan p = valid;
   p.points = {valid.points[k]};
   p.segments.clear();
@@ -93,27 +96,87 @@ TEST(ValidatePlan, OnlyTheHoldingArmsFingersMayTouchTheObject) {
   ASSERT_FALSE(r.valid);
   EXPECT_EQ(r.kind, ViolationKind::kRobotObject) << r.str();
   EXPECT_EQ(r.bodies, (std::vector<std::string>{"l_gripper_palm_link", "box"}));
-  // With the `side` grasp (tool at the centre) the same arm holds the box validly.
+  // With the `side` grasp (tool at the centre) the same arm holds the box without a
+  // collision: what is left is that a plan may not end holding.
   p.points[0] = valid.points[k];
   r = validatePlan(p, in);
-  EXPECT_TRUE(r.valid) << r.str();
+  EXPECT_EQ(r.kind, ViolationKind::kEndsHolding) << r.str();
 }
 
-TEST(ValidatePlan, SubdividesSoNoJointMovesMoreThanTheStep) {
-  // Two points, the left shoulder pan turning 0.255 rad at home: ceil(0.255 / 0.01) =
-  // 26 states between them, plus point 0 itself.
-  const auto& model = *Setup::get().pr.model;
+// A body the old sampling could not see: the validator used to check states no joint
+// more than 0.01 rad apart. For a 0.255 rad turn of the left shoulder pan at home
+// (26 such states), a cube of 0.1 mm is placed on the surface of a link at a state
+// half-way between two of them, farther than 5x the clearance from every link at all 27
+// sampled states (as the grazes of 0.05-0.17 mm that issue 18 found).
+// The certified check must find it; 1 m above it must not.
+TEST(ValidatePlan, ABodyPassedBetweenTwoSampledStatesIsFound) {
+  const test::Setup& s = test::Setup::get();
+  const auto& model = *s.pr.model;
   Plan p = validPlan();
   PlanPoint a = p.points[0], b = a;
   b.positions[model.joints()[model.jointIndex("l_shoulder_pan_joint")].variable] -= 0.255;
   b.time_from_start = 1.0;
   p.points = {a, b};
   p.segments.clear();
-  ValidationInputs in = Setup::get().in;
+  const int n = 26;
+  robot::Workspace ws(model);
+  auto stateAt = [&](double t) {
+    ws.q = a.positions + t * (b.positions - a.positions);
+    robot::updateKinematics(model, s.in.X_WR, ws);
+  };
+  const collision::CollisionShape cube(geometry::Shape::box(Eigen::Vector3d::Constant(1e-4)));
+  // The cube's least distance to any link (0 when it overlaps one).
+  auto nearestLink = [&](const Eigen::Vector3d& c) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t l = 0; l < model.links().size(); ++l)
+      for (const auto& g : model.links()[l].collision)
+        d = std::min(d, collision::proximity(*g.fcl, (ws.X_WL[l] * robot::Frame(g.X_LG)).configuration(), cube,
+                                             Configuration(c, Eigen::Quaterniond::Identity()))
+                            .distance);
+    return d;
+  };
+  std::optional<Eigen::Vector3d> found;
+  for (int j = 0; j < n && !found; ++j) {
+    stateAt((j + 0.5) / n);
+    std::vector<Eigen::Vector3d> candidates;
+    for (int l : model.arm(model.armIndex("left")).moved_links)
+      for (const auto& g : model.links()[l].collision)
+        for (const auto& v : g.mesh->vertices) {
+          const robot::Frame X = ws.X_WL[l] * robot::Frame(g.X_LG);
+          candidates.push_back(X.p + X.R * v);
+        }
+    for (const auto& c : candidates) {
+      stateAt((j + 0.5) / n);
+      if (nearestLink(c) > 0) continue;
+      bool clear = true;  // 5x the clearance from every link at every sampled state
+      for (int k = 0; k <= n && clear; ++k) {
+        stateAt(double(k) / n);
+        clear = nearestLink(c) > 5 * collision::CertifyParams{}.clearance;
+      }
+      if (clear) {
+        found = c;
+        break;
+      }
+    }
+  }
+  ASSERT_TRUE(found.has_value()) << "no point swept between two samples: the test robot moves too little";
+  ValidationInputs in = s.in;
   in.goal = in.start;  // nobody holds: the box stays at its start
+  collision::CollisionWorld world = *in.world;
+  world.addFixed("needle", geometry::Shape::box(Eigen::Vector3d::Constant(1e-4)),
+                 Configuration(*found, Eigen::Quaterniond::Identity()), true);
+  in.world = &world;
   const ValidationReport r = validatePlan(p, in);
-  EXPECT_TRUE(r.valid) << r.str();
-  EXPECT_EQ(r.states_checked, 27u);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kRobotCollision) << r.str();
+  EXPECT_EQ(r.bodies.back(), "needle");
+  // Control: the same cube 1 m above, out of the robot's reach.
+  collision::CollisionWorld clear = *s.in.world;
+  clear.addFixed("needle", geometry::Shape::box(Eigen::Vector3d::Constant(1e-4)),
+                 Configuration(*found + Eigen::Vector3d::UnitZ(), Eigen::Quaterniond::Identity()), true);
+  in.world = &clear;
+  const ValidationReport ok = validatePlan(p, in);
+  EXPECT_TRUE(ok.valid) << ok.str();
 }
 
 TEST(ValidatePlan, ALeftParkSweepingIntoTheRightGripperIsASelfCollision) {
@@ -165,7 +228,8 @@ TEST(ValidatePlan, AJointBeyondItsLimitIsCaught) {
   Plan p = validPlan();
   const auto& model = *Setup::get().pr.model;
   const int v = model.joints()[model.jointIndex("l_elbow_flex_joint")].variable;
-  p.points[0].positions[v] = 0.1;  // the URDF's upper limit is 0 (straight arm)
+  const robot::Joint& J = model.joints()[model.jointIndex("l_elbow_flex_joint")];
+  p.points[0].positions[v] = J.upper + 0.01;  // 0.01 rad beyond its upper limit (straight arm)
   const ValidationReport r = check(p);
   ASSERT_FALSE(r.valid);
   EXPECT_EQ(r.kind, ViolationKind::kJointLimit) << r.str();
@@ -262,6 +326,97 @@ TEST(ValidatePlan, TheObjectNotAtTheGoalAfterTheLastReleaseIsCaught) {
       int(std::find_if(p.points.rbegin(), p.points.rend(), [](const PlanPoint& x) { return !x.holding.empty(); }) -
           p.points.rbegin());
   EXPECT_EQ(r.point, last_hold + 1);
+}
+
+TEST(ValidatePlan, APlanCutShortWhileHoldingEndsHolding) {
+  // The valid plan stopped in the middle of the left arm's carry: every point and
+  // stretch obeys the rules, but the robot would be left holding the box.
+  Plan p = validPlan();
+  const int cut = firstHold(p) + 10;
+  ASSERT_FALSE(p.points[cut].holding.empty());
+  p.points.resize(cut + 1);
+  std::erase_if(p.segments, [&](const Segment& s) { return s.first >= cut; });
+  for (auto& s : p.segments) s.last = std::min(s.last, cut);
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kEndsHolding) << r.str();
+  EXPECT_EQ(r.point, cut);
+}
+
+TEST(ValidatePlan, AGripperStoppedShortOfTheGraspsOpeningDoesNotHold) {
+  // The left gripper closes to 4 cm instead of the grasp's 3 cm: the plan still says
+  // it holds from the end of the close on.
+  const Plan p = buildHandoffPlan({.left_close = 0.04});
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kGripperNotClosed) << r.str();
+  EXPECT_EQ(r.point, firstHold(p));
+  EXPECT_EQ(r.bodies, (std::vector<std::string>{"left", "side"}));
+}
+
+TEST(ValidatePlan, FingersThatNeverReachTheObjectDoNotHold) {
+  // A grasp set that says "side" closes to 4 cm on the 3 cm box, and a plan that
+  // does so: the gripper is where the grasp says, but each finger stays 5 mm off
+  // its face, more than the set's 0.5 mm touch gap.
+  const Plan p = buildHandoffPlan({.left_close = 0.04});
+  ValidationInputs in = Setup::get().in;
+  in.grasp_openings["side"] = 0.04;
+  const ValidationReport r = validatePlan(p, in);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kTouch) << r.str();
+  EXPECT_EQ(r.point, firstHold(p));
+  EXPECT_NE(r.what.find("mm from the object"), std::string::npos) << r.str();
+  EXPECT_EQ(r.bodies.back(), "box");
+}
+
+TEST(ValidatePlan, FingersClosedThroughTheObjectDoNotHold) {
+  // Closed to 2.2 cm on the 3 cm box (and a set that says so), each finger sinks
+  // 4 mm into its face, more than the set's 1.5 mm.
+  const Plan p = buildHandoffPlan({.left_close = 0.022});
+  ValidationInputs in = Setup::get().in;
+  in.grasp_openings["side"] = 0.022;
+  const ValidationReport r = validatePlan(p, in);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kTouch) << r.str();
+  EXPECT_EQ(r.point, firstHold(p));
+  EXPECT_NE(r.what.find("sinks"), std::string::npos) << r.str();
+}
+
+TEST(ValidatePlan, AGripperMovingWhileItsArmHoldsIsCaught) {
+  // Mid-carry the left fingers open by 1 mm and close again, the plan still holding.
+  Plan p = validPlan();
+  const int k = firstHold(p) + 10;
+  const int g = Setup::get().pr.model->arm(Setup::get().pr.model->armIndex("left")).gripper_variable;
+  ASSERT_FALSE(p.points[k].holding.empty());
+  ASSERT_FALSE(p.points[k + 1].holding.empty());
+  p.points[k].positions[g] += 0.001 * Setup::get().pr.model->arm(Setup::get().pr.model->armIndex("left")).joint_per_opening;
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  // At point k the opening already differs from the grasp's: the point rule speaks first.
+  EXPECT_EQ(r.kind, ViolationKind::kGripperNotClosed) << r.str();
+  EXPECT_EQ(r.point, k);
+  // An arm that moves as its gripper closes on the object: the shoulder pan turned
+  // by 1 mrad at the three points before the hold begins, back at the hold.
+  Plan q = validPlan();
+  const int h = firstHold(q);
+  const int v = Setup::get().pr.model->arm(Setup::get().pr.model->armIndex("left")).variables[0];
+  for (int i = h - 3; i < h; ++i) q.points[i].positions[v] += 1e-3;
+  const ValidationReport rq = check(q);
+  ASSERT_FALSE(rq.valid);
+  EXPECT_EQ(rq.kind, ViolationKind::kGripperMotion) << rq.str();
+  EXPECT_EQ(rq.point, h);
+}
+
+TEST(ValidatePlan, TimeThatDoesNotAdvanceIsCaught) {
+  Plan p = validPlan();
+  p.points[5].time_from_start = p.points[4].time_from_start;
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kTime) << r.str();
+  EXPECT_EQ(r.point, 5);
+  Plan back = validPlan();
+  back.points[5].time_from_start = back.points[4].time_from_start - 0.1;
+  EXPECT_EQ(check(back).kind, ViolationKind::kTime);
 }
 
 TEST(ValidatePlan, APlanForAnotherSceneIsBadInput) {

@@ -9,14 +9,17 @@
 //             the other arm holds the object (or, for the first grasp, waits at
 //             home with the object at rest at the start);
 //   approach  straight tool line to the grasp (grasps::followToolLine);
-//   grasp / handoff   the gripper closes: from here the arm holds (both, at a
+//   grasp / handoff   the gripper closes: once closed the arm holds (both, at a
 //             hand-off);
-//   release, retreat  the previous holder opens and leaves along its retreat line;
+//   release, retreat  the previous holder opens (no longer holding) and leaves
+//             along its retreat line;
 //   park      it moves home only when staying would block the transfer;
 //   transfer  the holder follows the object path with the joints the search found.
 // After the last hold the object is released at the goal, the arm retreats and
 // parks. A switch whose transit cannot be planned is reported (the search treats
-// it as a dead end there).
+// it as a dead end there). Every motion written is certified free between its
+// points (docs/collision.md); one that is not fails its switch the same way.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +47,12 @@ struct ExtractionParams {
   /// Points are inserted so no joint moves more than this between two plan points
   /// [rad]: well below the validator's jump bound (plan::ValidationParams).
   double max_joint_step = 0.05;
+  /// Every motion written is certified free (collision/certified_motion.hpp): the
+  /// arm planner's motions, the tool lines, the gripper motions, the transfer.
+  collision::CertifyParams certify;
+  /// Fault injection for tests: called on every extracted plan before `solve`
+  /// validates it (a plan it corrupts must be refused, never reported solved).
+  std::function<void(plan::Plan&)> corrupt;
   /// @throws InputError naming the field for an invalid value.
   void validate() const;
 };
@@ -61,6 +70,9 @@ struct [[nodiscard]] Extraction {
   /// Points and segments (problem, puzzle, robot, joint names and summary are the caller's).
   plan::Plan plan;
   std::optional<ExtractionFailure> failure;
+  /// Per plan point: the index of the hold whose switch wrote it (a validator's
+  /// violation there fails that switch).
+  std::vector<int> point_hold;
   int transits_planned = 0;  ///< motions that needed OMPL (not straight)
   int parks = 0;             ///< releases after which the arm had to move home
 };

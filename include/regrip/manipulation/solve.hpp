@@ -44,6 +44,9 @@ struct [[nodiscard]] SolveResult {
   /// The paper's three stages over all object paths (Table I), and the whole query [s].
   double puzzle_plan_s = 0, grasp_selection_s = 0, plan_extraction_s = 0, total_s = 0;
   int dead_ends = 0, grasps_tested = 0, switches = 0;
+  /// Extracted plans the validator refused (each a failed switch the search went past).
+  int validation_failures = 0;
+  /// Solved only with a plan the independent validator passed (plan/validate.hpp).
   bool solved() const { return outcome.solved(); }
 };
 

@@ -6,11 +6,13 @@
 // itself here. What it checks, and at which resolution, is in docs/formats.md
 // ("Plan validation").
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "regrip/collision/certified_motion.hpp"
 #include "regrip/collision/world.hpp"
 #include "regrip/core/configuration.hpp"
 #include "regrip/plan/plan.hpp"
@@ -27,15 +29,20 @@ struct ValidationInputs {
   Configuration start, goal;                         ///< the problem's object poses
   /// Grasp id -> X_OT, the tool frame in the object's frame (grasp set's grasp_pose).
   std::map<std::string, Configuration> grasps;
+  /// Grasp id -> its closed finger opening [m] (grasp set's grasp_posture): an arm
+  /// holds only with its gripper there. A grasp missing here is bad input.
+  std::map<std::string, double> grasp_openings;
+  /// The grasp set's touch tolerance (grasps.yaml `touch`): where a hold begins, every
+  /// fingertip is at most max_gap from the object and sinks at most max_depth [m].
+  double touch_max_gap = 0.0005, touch_max_depth = 0.0015;
   PuzzleIdentity puzzle;  ///< of the loaded scene: a plan for another one is refused
   std::string problem;    ///< the loaded problem's name
 };
 
 struct ValidationParams {
-  /// Subdivision: between consecutive points no joint moves more than this between
-  /// two checked states [rad or m] ...
-  double max_joint_step = 0.01;
-  /// ... and the object moves at most the world's motion resolution (its metric).
+  /// Collisions are certified between points, not sampled (collision/certified_motion.hpp;
+  /// docs/collision.md): bodies closer than certify.clearance at a checked state collide.
+  collision::CertifyParams certify;
   /// No joint may move more than this between two consecutive points [rad or m]: a
   /// larger step is a jump (an IK branch flip, a missing stretch of the trajectory).
   double max_joint_jump = 0.5;
@@ -48,6 +55,8 @@ struct ValidationParams {
   double rest_tolerance = 1e-6;
   double limit_tolerance = 1e-9;     ///< on joint limits [rad or m]
   double velocity_tolerance = 1e-6;  ///< relative: |dq| / dt <= (1 + tol) * v_max
+  /// A holding gripper's opening within this of its grasp's [m].
+  double opening_tolerance = 1e-6;
   /// @throws std::logic_error on a non-positive value.
   void validate() const;
 };
@@ -67,7 +76,12 @@ enum class ViolationKind {
   kHandoffWithoutBoth,  ///< the holder changes between two points without a point where both hold
   kRegrasp,             ///< an arm's grasp changes while it keeps holding
   kHoldMismatch,        ///< held, but the object is not at tool pose * grasp^-1
-  kObjectMovedUnheld,   ///< the object moves while nobody holds it
+  kObjectMovedUnheld,   ///< the object moves while no arm holds it at both ends of a stretch
+  kEndsHolding,         ///< the plan ends with an arm still holding the object
+  kGripperNotClosed,    ///< an arm holds, but its gripper is not at the grasp's closed opening
+  kTouch,               ///< where a hold begins, a fingertip is off the object or sunk into it
+  kGripperMotion,       ///< an arm moves while its gripper closes or opens, or two holders move
+  kTime,                ///< time stamps that do not increase
 };
 const char* toString(ViolationKind kind);
 
@@ -79,17 +93,19 @@ struct [[nodiscard]] ValidationReport {
   double time_from_start = 0;       ///< [s]: the checked state's time (interpolated between points)
   std::string what;                 ///< one line for people
   std::vector<std::string> bodies;  ///< link, body or joint names involved
-  std::size_t states_checked = 0;
+  std::size_t states_checked = 0;   ///< states at which distances were measured
+  std::uint64_t distance_queries = 0;
   std::string str() const;
 };
 
 /// @throws InputError (field "puzzle") when the plan is for another scene than `puzzle`.
 void checkPuzzle(const Plan& plan, const PuzzleIdentity& puzzle);
 
-/// Checks the whole plan; stops at the first violation. Points are visited in order;
-/// for each stretch (i-1, i] the checks run in the order: point rules at i (joint
-/// limits, who holds, start / goal, held pose), stretch rules (hand-off, regrasp,
-/// object at rest, jump, velocity), then collisions at every subdivided state.
+/// Checks the whole plan and reports its earliest violation: the rules at points
+/// (joint limits, who holds, gripper closed, touch, start / goal, held pose) and on
+/// stretches (hand-off, regrasp, object at rest, jump, velocity, time) in point
+/// order, and collisions certified on every stretch before the first rule broken
+/// (docs/formats.md, "Plan validation").
 /// @throws InputError (file "" and the plan's field) when the plan does not fit the
 /// inputs: another scene or problem, another robot or joint names, an unknown arm or
 /// grasp id.
