@@ -7,7 +7,8 @@ include(GoogleTest)
 # (the glob is re-checked at build time).
 set(REGRIP_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(test_extra_roadmap SQLite::SQLite3)  # the store tests read the SQLite file directly
-set(test_extra_plan regrip::grasps)      # plans to validate are made with the grasps layer
+# Plans to validate are made with the grasps layer, their identity as solve makes it (manipulation).
+set(test_extra_plan regrip::grasps regrip::manipulation)
 function(regrip_test_binary layer)
   file(GLOB srcs CONFIGURE_DEPENDS ${REGRIP_TEST_DIR}/${layer}/*.cpp)
   if(NOT srcs)

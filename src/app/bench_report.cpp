@@ -25,11 +25,11 @@ namespace regrip::app {
 
 namespace mp = manipulation;
 
-BenchStore openBenchStore(const std::string& puzzle_dir, const std::string& robot_file, const std::string& store,
-                          const std::vector<std::string>& problems) {
+BenchStore openBenchStore(const std::string& puzzle_dir, const std::string& robot_file, const std::string& grasps_file,
+                          const std::string& store, const std::vector<std::string>& problems) {
   scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(puzzle_dir));
   for (const auto& name : problems) scene::validateProblem(pz, pz.problems.get(name));  // bad input first
-  grasps::PuzzleRobot robot = loadRobotOption(pz, robot_file);
+  grasps::PuzzleRobot robot = loadRobotOption(pz, robot_file, grasps_file);
   std::filesystem::path file = solveStoreOrDefault(store, pz, robot, 1);
   const auto rs = roadmap::RoadmapStore::open(file, pz.scene.geometryHash(), false);
   manipulation::QueryStore qs = manipulation::loadQueryStore(rs, pz, robot);

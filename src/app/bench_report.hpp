@@ -25,12 +25,13 @@ struct BenchStore {
 };
 
 /// Loads the puzzle (--puzzle), checks the named problems' starts and goals
-/// (before any store is built), loads the puzzle's robot -- the one place the
-/// benchmarks do, as `regrip solve` does -- and opens --store, or without it the
-/// store `regrip solve` uses, built once (solveStoreOrDefault).
+/// (before any store is built), loads the robot of --robot with the grasp set of
+/// --grasps (empty: the puzzle's own) -- the one place the benchmarks do, as
+/// `regrip solve` does -- and opens --store, or without it the store `regrip solve`
+/// uses for them, built once (solveStoreOrDefault).
 /// @throws InputError for bad input.
-BenchStore openBenchStore(const std::string& puzzle_dir, const std::string& robot_file, const std::string& store,
-                          const std::vector<std::string>& problems);
+BenchStore openBenchStore(const std::string& puzzle_dir, const std::string& robot_file, const std::string& grasps_file,
+                          const std::string& store, const std::vector<std::string>& problems);
 
 /// "8", "all".
 std::string mLabel(int m);

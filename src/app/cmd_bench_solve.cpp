@@ -18,7 +18,7 @@ namespace regrip::app {
 namespace {
 
 struct BenchSolveOptions {
-  std::string puzzle, robot, store, records, evaluation = "sequential";
+  std::string puzzle, robot, grasps, store, records, evaluation = "sequential";
   std::vector<std::string> problems;  ///< empty: every problem of the puzzle's problems.yaml
   std::vector<std::string> ms{"8", "all"};
   int runs = 5, threads = 1, max_paths = 8;
@@ -36,7 +36,7 @@ void benchSolve(const BenchSolveOptions& o) {
   for (const auto& m : o.ms) params.ms.push_back(parseMOption(m));
   params.runs = o.runs;
 
-  const BenchStore bs = openBenchStore(o.puzzle, o.robot, o.store, o.problems);
+  const BenchStore bs = openBenchStore(o.puzzle, o.robot, o.grasps, o.store, o.problems);
   params.problems = o.problems.empty() ? bs.puzzle.problems.names() : o.problems;
   params.validate();
   std::ofstream rec;
@@ -101,6 +101,7 @@ void addSolveBenchCommands(CLI::App& bench) {
       "solve", "the manipulation level as in paper Table I: runs per problem and m from zero learned costs");
   addPuzzleOption(*s, o.puzzle);
   addRobotOption(*s, o.robot);
+  addGraspsOption(*s, o.grasps);
   s->add_option("--store", o.store, "roadmap store with zones (default: the one `regrip solve` uses, built once)");
   s->add_option("--problem", o.problems, "problem name(s); default: every problem of the puzzle");
   s->add_option("--runs", o.runs, "runs per problem and m; run r uses seed r")->capture_default_str();

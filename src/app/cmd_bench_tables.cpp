@@ -20,7 +20,7 @@ namespace {
 namespace mp = manipulation;
 
 struct TableOptions {
-  std::string puzzle, robot, store, out;
+  std::string puzzle, robot, grasps, store, out;
   int runs = 5;
   std::uint64_t seed = 1;
   bool json = false;
@@ -106,7 +106,7 @@ void benchTable1(const TableOptions& o) {
   mp::Table1Params params;
   params.runs = o.runs;
   params.validate();
-  const BenchStore bs = openBenchStore(o.puzzle, o.robot, o.store, params.problems);
+  const BenchStore bs = openBenchStore(o.puzzle, o.robot, o.grasps, o.store, params.problems);
   const nlohmann::json prov = provenanceJson();
   if (!o.json)
     std::printf(
@@ -137,6 +137,7 @@ void benchTable1(const TableOptions& o) {
   j.update({{"table", "table1"},
             {"store", bs.file.string()},
             {"robot_file", bs.robot.file.string()},
+            {"grasps_file", bs.robot.grasps.file.string()},
             {"runs", o.runs},
             {"seeds", seeds},
             {"similar_switches", {{"abs", params.similar_switches_abs}, {"rel", params.similar_switches_rel}}},
@@ -251,7 +252,7 @@ void benchTable2(const TableOptions& o) {
   mp::Table2Params params;
   params.seed = o.seed;
   params.validate();
-  const BenchStore bs = openBenchStore(o.puzzle, o.robot, o.store, {params.problem, params.obstacle_problem});
+  const BenchStore bs = openBenchStore(o.puzzle, o.robot, o.grasps, o.store, {params.problem, params.obstacle_problem});
   const mp::Table2Scenes scenes = mp::table2Scenes(bs.puzzle.problems, params);
   const mp::BenchSetup setup = bs.setup();
   const mp::Table2Query query = mp::table2Query(setup, scenes, params);
@@ -296,6 +297,7 @@ void benchTable2(const TableOptions& o) {
   j.update({{"table", "table2"},
             {"store", bs.file.string()},
             {"robot_file", bs.robot.file.string()},
+            {"grasps_file", bs.robot.grasps.file.string()},
             {"problem", params.problem},
             {"obstacle_problem", params.obstacle_problem},
             {"same_ends", scenes.same_ends},
@@ -342,6 +344,7 @@ void addTableBenchCommands(CLI::App& bench) {
       "table1", "paper Table I re-made: change, flip, dhook with m = all and m = 8, the paper's numbers and claims");
   addPuzzleOption(*t1, o1.puzzle);
   addRobotOption(*t1, o1.robot);
+  addGraspsOption(*t1, o1.grasps);
   t1->add_option("--store", o1.store, "roadmap store with zones (default: the one `regrip solve` uses, built once)");
   t1->add_option("--runs", o1.runs, "runs per problem and mode; run r uses seed r")->capture_default_str();
   t1->add_flag("--json", o1.json, "print the table, the claims and every run as one JSON object");
@@ -352,6 +355,7 @@ void addTableBenchCommands(CLI::App& bench) {
       "table2", "paper Table II re-made: nine runs of change learning costs, the obstacle in runs 3-6, the claims");
   addPuzzleOption(*t2, o2.puzzle);
   addRobotOption(*t2, o2.robot);
+  addGraspsOption(*t2, o2.grasps);
   t2->add_option("--store", o2.store,
                  "roadmap store with zones (default: the one `regrip solve` uses); its learned costs are neither "
                  "used nor changed");

@@ -234,7 +234,8 @@ int zonesMerge(const std::string& file, const std::vector<std::string>& shard_fi
   return 0;
 }
 
-void zonesInfo(const std::string& file, const std::string& puzzle, const std::string& robot, bool json) {
+void zonesInfo(const std::string& file, const std::string& puzzle, const std::string& robot, const std::string& grasps,
+               bool json) {
   auto store = roadmap::RoadmapStore::openForReading(file);
   const auto zones = store.loadZones();
   // Arm and grasp names from the puzzle's robot, when it loads; a --robot file
@@ -242,10 +243,10 @@ void zonesInfo(const std::string& file, const std::string& puzzle, const std::st
   std::vector<std::string> arm_names;
   try {
     const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(puzzle));
-    const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz, robot);
+    const grasps::PuzzleRobot pr = loadRobotOption(pz, robot, grasps);
     for (const auto& a : pr.model->arms()) arm_names.push_back(a.name);
   } catch (const InputError&) {
-    if (!robot.empty()) throw;
+    if (!robot.empty() || !grasps.empty()) throw;
   }
   const std::vector<double> edges{0.0, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1};
   std::map<int, std::vector<double>> by_arm;
@@ -326,7 +327,7 @@ nlohmann::json summary(const std::vector<double>& us, int ok, long iterations) {
 void benchIk(const BenchIkOptions& o) {
   if (o.poses < 1) throw InputError("", "--poses", "must be at least 1");
   const scene::Puzzle pz = scene::loadPuzzle(puzzleDirOrDefault(o.puzzle));
-  const grasps::PuzzleRobot pr = grasps::loadPuzzleRobot(pz, o.robot);
+  const grasps::PuzzleRobot pr = loadRobotOption(pz, o.robot);
   const int a = pr.model->armIndex(o.arm);
   if (a < 0) throw InputError("", "--arm", "robot '" + pr.model->name() + "' has no arm '" + o.arm + "'");
   const auto& chain = pr.model->arm(a).chain;
@@ -422,6 +423,22 @@ grasps::PuzzleRobot loadRobotOption(const scene::Puzzle& puzzle, const std::stri
       grasps::loadPuzzleRobot(puzzle, robot_file, packagePathOption(),
                               grasps_file.empty() ? grasps::PuzzleGrasps::kLoad : grasps::PuzzleGrasps::kSkip);
   if (!grasps_file.empty()) grasps::useGraspSet(pr, puzzle, grasps_file);
+  // The limits no file states are said once (docs/robot.md, "Joint limits"): plans
+  // are timed with them.
+  const auto& d = pr.model->defaultedLimits();
+  auto list = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (std::size_t k = 0; k < names.size() && k < 4; ++k) s += (k ? ", " : "") + names[k];
+    return names.size() > 4 ? s + ", ... (" + std::to_string(names.size()) + " joints)" : s;
+  };
+  if (!d.velocity.empty())
+    std::fprintf(stderr, "note: no velocity limit for %s: %g rad/s (m/s) assumed\n", list(d.velocity).c_str(),
+                 d.default_velocity);
+  if (!d.acceleration.empty())
+    std::fprintf(stderr,
+                 "note: no acceleration limit for %s: %g rad/s^2 (m/s^2) assumed; give them in a joint_limits.yaml "
+                 "(docs/robot.md, \"Joint limits\")\n",
+                 list(d.acceleration).c_str(), d.default_acceleration);
   return pr;
 }
 
@@ -473,14 +490,15 @@ void addRobotCommands(CLI::App& app) {
     const int rc = zonesMerge(merge_store, merge_shards);
     if (rc != 0) std::exit(rc);
   });
-  static std::string info_store, info_puzzle, info_robot;
+  static std::string info_store, info_puzzle, info_robot, info_grasps;
   static bool info_json = false;
   auto* info = zn->add_subcommand("info", "per arm: feasible (vertex, grasp) pairs and a histogram of zone lengths");
   info->add_option("--store", info_store, "roadmap store")->required();
   addPuzzleOption(*info, info_puzzle);
   addRobotOption(*info, info_robot);
+  addGraspsOption(*info, info_grasps);
   info->add_flag("--json", info_json, "print as JSON");
-  info->callback([] { zonesInfo(info_store, info_puzzle, info_robot, info_json); });
+  info->callback([] { zonesInfo(info_store, info_puzzle, info_robot, info_grasps, info_json); });
 }
 
 void addRobotBenchCommands(CLI::App& bench) {

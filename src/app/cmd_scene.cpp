@@ -47,17 +47,26 @@ int sceneCheck(const std::filesystem::path& dir) {
   return 0;
 }
 
-void sceneExport(const std::filesystem::path& dir, const std::filesystem::path& out) {
+// scene.obj: the fixed objects, and with `problem` that problem's obstacles too (the
+// scene its plans move in); then the scene with the object at each start and goal,
+// of every problem or of `problem` alone.
+void sceneExport(const std::filesystem::path& dir, const std::filesystem::path& out, const std::string& problem) {
   const scene::Puzzle pz = scene::loadPuzzle(dir);
+  const scene::Problem* only = problem.empty() ? nullptr : &pz.problems.get(problem);  // unknown: InputError now
   std::filesystem::create_directories(out);
   std::vector<std::pair<std::string, geometry::Mesh>> fixed;
   for (const auto& o : pz.scene.fixed) fixed.push_back({o.name, o.shape.mesh->transformed(o.pose)});
-  geometry::writeObj(out / "scene.obj", fixed);
+  auto withObstacles = [&](const scene::Problem& p) {
+    auto objs = fixed;
+    for (const auto& o : p.obstacles) objs.push_back({o.name, o.shape.mesh->transformed(o.pose)});
+    return objs;
+  };
+  geometry::writeObj(out / "scene.obj", only ? withObstacles(*only) : fixed);
   std::printf("wrote %s\n", (out / "scene.obj").string().c_str());
   for (const auto& p : pz.problems.problems) {
+    if (only && p.name != only->name) continue;
     for (const char* which : {"start", "goal"}) {
-      auto objs = fixed;
-      for (const auto& o : p.obstacles) objs.push_back({o.name, o.shape.mesh->transformed(o.pose)});
+      auto objs = withObstacles(p);
       const Configuration& X = std::string(which) == "start" ? p.start : p.goal;
       objs.push_back({pz.scene.movable.name, pz.scene.movable.shape.mesh->transformed(X)});
       const auto file = out / (p.name + "_" + which + ".obj");
@@ -86,10 +95,13 @@ void addSceneCommands(CLI::App& app) {
       "check", "load a puzzle; print its objects and whether each problem's start and goal are valid");
   addPuzzleOption(*check, dir);
   check->callback([] { sceneCheck(puzzleDirOrDefault(dir)); });
+  static std::string exp_problem;
   auto* exp = sc->add_subcommand("export", "write OBJ files of the scene at each problem's start and goal");
   addPuzzleOption(*exp, dir);
   exp->add_option("-o,--out", out, "output directory")->required();
-  exp->callback([] { sceneExport(puzzleDirOrDefault(dir), out); });
+  exp->add_option("--problem", exp_problem,
+                  "only this problem: scene.obj holds its obstacles too, and only its start and goal are written");
+  exp->callback([] { sceneExport(puzzleDirOrDefault(dir), out, exp_problem); });
   static std::string kfOut;
   auto* kf = sc->add_subcommand(
       "keyframes", "write the ring-and-card puzzle's operator queries (keyframe chains through its narrow passages)");

@@ -13,15 +13,16 @@
 #include "app/viewer/page_writer.hpp"
 #include "app/viewer/view_data.hpp"
 #include "regrip/core/error.hpp"
+#include "regrip/manipulation/plan_identity.hpp"
+#include "regrip/plan/identity.hpp"
 #include "regrip/plan/plan.hpp"
-#include "regrip/plan/validate.hpp"
 
 namespace regrip::app {
 
 namespace {
 
 struct ViewOptions {
-  std::string puzzle, robot_file, store, problem, path, plan, out, png, at = "0", zone, frame = "scene";
+  std::string puzzle, robot_file, grasps, store, problem, path, plan, out, png, at = "0", zone, frame = "scene";
   std::vector<std::string> joints;
   bool robot = false, no_robot = false;
   int width = 800, height = 600;
@@ -75,9 +76,22 @@ void view(const ViewOptions& o) {
   const std::filesystem::path robot_file = grasps::puzzleRobotFile(in.puzzle, o.robot_file);
   const bool has_robot = !o.robot_file.empty() || std::filesystem::exists(robot_file);
   if (o.robot && !has_robot) throw InputError(robot_file.string(), "", "--robot: the puzzle has no robot.yaml");
+  if (!o.grasps.empty() && !has_robot)
+    throw InputError("", "--grasps", "needs the robot (the puzzle's robot.yaml or --robot FILE)");
   if (has_robot) {
-    in.robot = loadRobotOption(in.puzzle, o.robot_file);
+    in.robot = loadRobotOption(in.puzzle, o.robot_file, o.grasps);
     in.show_robot = !o.no_robot;
+  }
+  if (in.plan && in.robot) {
+    // A plan made with another robot file, placement or grasp set would be drawn
+    // wrong: bad input naming the plan file, the field and the option to pass.
+    try {
+      plan::checkPlanIdentity(
+          *in.plan, manipulation::planIdentity(in.puzzle, in.puzzle.problems.get(in.plan->problem), *in.robot));
+    } catch (const InputError& e) {
+      if (!e.file().empty()) throw;
+      throw InputError(o.plan, e.field(), e.message());
+    }
   }
   if (!o.joints.empty() && in.plan)
     throw InputError("", "--joints", "not with --plan (the plan gives the joints at every point)");
@@ -123,7 +137,7 @@ void addViewCommands(CLI::App& app) {
   v->add_option("--store", o.store, "roadmap store: show its vertices and edges, coloured by vertex cost");
   v->add_option("--path", o.path, "object path to animate: the JSON of `regrip plan object --json`");
   v->add_option("--plan", o.plan,
-                "whole two-arm plan to play (regrip-plan/1, docs/formats.md): both arms, the object, who holds it; "
+                "whole two-arm plan to play (regrip-plan/2, docs/formats.md): both arms, the object, who holds it; "
                 "its problem is shown");
   // --robot alone insists on drawing the puzzle's robot (as before --robot took a file).
   static CLI::Option* robot = nullptr;
@@ -133,6 +147,7 @@ void addViewCommands(CLI::App& app) {
               ->expected(0, 1);
   v->add_flag("--no-robot", o.no_robot, "leave the robot out");
   addPackagePathOption(*v);
+  addGraspsOption(*v, o.grasps);
   v->add_option("--joints", o.joints,
                 "robot joints: ARM=q1,...,q7 (an arm's chain, base to tip) or JOINT=value (a URDF joint); "
                 "repeatable; default: every arm at its home (groups.yaml)");

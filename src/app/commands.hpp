@@ -32,7 +32,7 @@ void addSceneCommands(CLI::App& app);         // cmd_scene.cpp: scene check | ex
 void addBenchCommands(CLI::App& app);         // cmd_bench.cpp: bench ompl | object (+ addRobotBenchCommands)
 void addRoadmapCommands(CLI::App& app);       // cmd_roadmap.cpp: roadmap build | info
 void addPlanCommands(CLI::App& app);          // cmd_plan.cpp: plan object
-void addPlanValidateCommand(CLI::App& plan);  // cmd_plan_validate.cpp: plan validate
+void addPlanValidateCommand(CLI::App& plan);  // cmd_plan_validate.cpp: plan validate | identity
 void addRobotCommands(CLI::App& app);         // cmd_robot.cpp: grasps check, zones build | info
 void addRobotMeshCommands(CLI::App& app);     // cmd_robot_meshes.cpp: robot export-meshes
 void addRobotBenchCommands(CLI::App& bench);  // cmd_robot.cpp: bench ik (and other robot kernels)

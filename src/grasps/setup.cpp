@@ -91,7 +91,8 @@ fs::path resolveRobotFileField(const Reader& field, const fs::path& robot_file_d
 namespace {
 RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vector<fs::path>& package_path) {
   top.onlyKeys(
-      {"format", "robot", "urdf", "groups", "srdf", "joint_limits", "package_path", "mesh_collision", "base_pose"});
+      {"format", "robot", "urdf", "groups", "srdf", "joint_limits", "joint_limits_file", "package_path", "mesh_collision",
+       "base_pose"});
   const std::string f = top["format"].string();
   if (f != kRobotFormat)
     top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
@@ -110,6 +111,12 @@ RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vect
               : top.has("urdf") ? rf.urdf.parent_path() / "groups.yaml"
                                 : robot_dir / "groups.yaml";
   if (top.has("srdf")) rf.options.srdf = resolveRobotFileField(top["srdf"], dir, roots);
+  // MoveIt's joint_limits.yaml (docs/robot.md, "Joint limits"): named, or found beside
+  // the groups file as MoveIt's config packages keep it.
+  if (top.has("joint_limits_file"))
+    rf.options.joint_limits_file = resolveRobotFileField(top["joint_limits_file"], dir, roots);
+  else if (const fs::path beside = rf.groups.parent_path() / "joint_limits.yaml"; fs::exists(beside))
+    rf.options.joint_limits_file = beside;
   if (top.has("joint_limits")) {
     const std::string l = top["joint_limits"].string();
     if (l != "soft" && l != "hard") top["joint_limits"].fail("must be 'soft' or 'hard', not '" + l + "'");

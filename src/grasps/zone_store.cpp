@@ -1,8 +1,6 @@
 #include "regrip/grasps/zone_store.hpp"
 
-#include <fstream>
 #include <numeric>
-#include <sstream>
 
 #include "regrip/core/error.hpp"
 #include "regrip/core/hash.hpp"
@@ -11,35 +9,11 @@ namespace regrip::grasps {
 
 namespace {
 
-// Each input as its name, its length and its bytes, so that moving text from one
-// file to the next changes the hash.
-void addFile(Fnv1a& h, const std::filesystem::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  h.add(f.filename().string());
-  if (!in) {
-    h.add(std::string_view("<missing>"));
-    return;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  h.add(std::uint64_t(text.size()));
-  h.add(text);
-}
-
-}  // namespace
-
-namespace {
-
-// The robot: robot.yaml (its name, files and base pose), the URDF, its meshes, the groups file.
+// The robot: robot.yaml (its name, files and base pose), then its description (the
+// URDF, its meshes, the groups file, the SRDF), then the pose as loaded.
 void addRobot(Fnv1a& h, const PuzzleRobot& robot) {
-  addFile(h, robot.file);
-  const robot::RobotModel& model = *robot.model;
-  addFile(h, model.urdfFile());
-  for (const auto& m : model.meshFiles()) addFile(h, m);
-  addFile(h, model.groupsFile());
-  // The SRDF (its arms and allowed pairs); absent before SRDF support, so stores without one keep their hash.
-  if (!model.srdfFile().empty()) addFile(h, model.srdfFile());
+  h.addFile(robot.file);
+  robot::addDescription(h, *robot.model);
   // The pose as loaded (robot.yaml's text covers it too; a pose given otherwise is covered here).
   for (double v : {robot.X_WR.p.x(), robot.X_WR.p.y(), robot.X_WR.p.z(), robot.X_WR.q.w(), robot.X_WR.q.x(),
                    robot.X_WR.q.y(), robot.X_WR.q.z()})

@@ -1,5 +1,6 @@
 #include "regrip/io/yaml_reader.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -80,6 +81,17 @@ int Reader::integer() const {
   const double v = number();
   if (v != std::floor(v) || std::abs(v) > 1e9) fail("expected an integer");
   return int(v);
+}
+
+bool Reader::boolean() const {
+  // YAML 1.2's core schema: true / false (any case), nothing else.
+  if (node_.IsScalar()) {
+    std::string v = node_.as<std::string>();
+    for (char& c : v) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (v == "true") return true;
+    if (v == "false") return false;
+  }
+  fail("expected true or false");
 }
 
 std::string Reader::string() const {

@@ -29,9 +29,9 @@ struct Holder {
 arm_planning::RobotMotionCheck certifiedMotion(const grasps::GraspChecker& checker, const Configuration& X,
                                                robot::HoldingArms holding, const collision::CertifyParams& params) {
   return [&checker, X, holding, params](const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b) {
-    const auto c = checker.collision().certifyMotion(q_a, q_b, checker.robotPose(), &X, holding, params);
     arm_planning::JointMotionCheck out;
     out.steps = 1;
+    const auto c = checker.collision().certifyMotion(q_a, q_b, checker.robotPose(), &X, holding, params);
     out.checks = int(std::min<std::uint64_t>(c.result.states, 1u << 30));
     if (!c.free()) {
       out.first_invalid = c.result.s;
@@ -110,11 +110,12 @@ class PlanBuilder {
 
   plan::Plan build(const plan::TimingParams& timing) const {
     plan::Plan p;
-    const auto t = plan::timeStamps(checker_.model(), q_, timing);
+    const plan::Timing t = plan::timeTrajectory(checker_.model(), q_, timing);
     for (std::size_t i = 0; i < q_.size(); ++i) {
       plan::PlanPoint pt;
       pt.positions = q_[i];
-      pt.time_from_start = t[i];
+      pt.time_from_start = t.time[i];
+      pt.velocities = t.velocity[i];
       pt.object = X_[i];
       Holders hs = holders_[i];
       std::sort(hs.begin(), hs.end(), [](const Holder& a, const Holder& b) { return a.arm < b.arm; });

@@ -6,7 +6,7 @@
 
 #include "regrip/core/error.hpp"
 #include "regrip/core/path.hpp"
-#include "regrip/manipulation/plan_check.hpp"
+#include "regrip/manipulation/plan_identity.hpp"
 #include "regrip/object_planning/object_query.hpp"
 
 namespace regrip::manipulation {
@@ -21,14 +21,6 @@ void SolveParams::validate() const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// What the plan solves and for whom (the validator refuses a plan for anything else).
-void fillIdentity(plan::Plan& p, const SolveInputs& in) {
-  p.problem = in.problem.name;
-  p.puzzle = {in.puzzle.scene.name, in.puzzle.scene.geometryHash()};
-  p.robot = in.robot.model->name();
-  p.joint_names = plan::jointNames(*in.robot.model);
-}
 
 /// The query loop's world: the roadmap, the robot and the problem.
 class RobotQueryWorld : public QueryWorld {
@@ -86,7 +78,11 @@ class RobotQueryWorld : public QueryWorld {
     }
     // The plan is reported solved only once the independent validator passes it
     // (docs/solve.md); a stretch it refuses fails its switch, and the search goes on.
-    fillIdentity(ex.plan, in_);
+    // What it was made with (docs/formats.md, "Plan"), so that `plan validate` and
+    // `view` need only the plan and the puzzle, and refuse it for another robot file
+    // or grasp set.
+    plan::setPlanIdentity(ex.plan, check_.identity);
+    ex.plan.joint_names = plan::jointNames(*in_.robot.model);
     if (params_.extraction.corrupt) params_.extraction.corrupt(ex.plan);
     const plan::ValidationReport report = plan::validatePlan(ex.plan, check_);
     if (!report.valid) {

@@ -25,7 +25,7 @@ constexpr const char* kKindNames[] = {"none",         "object_collision", "robot
                                       "not_at_start", "not_at_goal",      "not_held",           "handoff_without_both",
                                       "regrasp",      "hold_mismatch",    "object_moved_unheld",
                                       "ends_holding", "gripper_not_closed", "touch",            "gripper_motion",
-                                      "time"};
+                                      "time",         "acceleration"};
 
 std::string num(double x) {
   char buf[32];
@@ -329,11 +329,9 @@ class Validator {
   }
 
   void checkInputs() const {
-    checkPuzzle(plan_, in_.puzzle);
-    if (plan_.problem != in_.problem)
-      inputError("problem", "the plan solves '" + plan_.problem + "', the inputs are for '" + in_.problem + "'");
-    if (plan_.robot != model_.name())
-      inputError("robot", "the plan is for robot '" + plan_.robot + "', the puzzle's robot is '" + model_.name() + "'");
+    // Scene, problem, robot, placement and grasp set (identity.hpp); then what the model decides.
+    REGRIP_CHECK(in_.identity.robot.name == model_.name(), "the identity inputs are of another robot than the model");
+    checkPlanIdentity(plan_, in_.identity);
     if (plan_.joint_names != jointNames(model_))
       inputError("joint_names", "must be the " + std::to_string(model_.variableCount()) + " actuated joints of " +
                                     model_.name() + " in its variable order");
@@ -500,6 +498,12 @@ class Validator {
     return false;
   }
 
+  // A point's velocities; zeros (at rest) when the plan gives none.
+  Eigen::VectorXd velocities(int i) const {
+    const PlanPoint& p = plan_.points[i];
+    return p.velocities.size() == p.positions.size() ? p.velocities : Eigen::VectorXd::Zero(p.positions.size());
+  }
+
   // The arms holding at both ends of the stretch (i-1, i]: they carry the object.
   std::vector<ArmHold> carried(int i) const {
     std::vector<ArmHold> out;
@@ -570,12 +574,79 @@ class Validator {
                     "joint " + J.name + " moves " + num(dq) + " between points " + std::to_string(i - 1) + " and " +
                         std::to_string(i) + " (at most " + num(params_.max_joint_jump) + ")",
                     {J.name});
-      if (std::isfinite(J.velocity) && dq > 0 && dq / dt > (1 + params_.velocity_tolerance) * J.velocity)
-        return fail(ViolationKind::kVelocity, i, t,
-                    "joint " + J.name + " needs " + num(dq / dt) + " between points " + std::to_string(i - 1) +
-                        " and " + std::to_string(i) + ", its limit is " + num(J.velocity),
-                    {J.name});
     }
+    return motionRule(i);
+  }
+
+  // The motion of the stretch (i-1, i] as a controller runs it: the cubic Hermite
+  // curve of the two points' positions and velocities (docs/formats.md, "Timing").
+  // Both velocities must point along the segment (so the curve stays on it, where
+  // collisions are certified) without running back; every joint's speed and
+  // acceleration on the curve within its limits. The plan starts and ends at rest.
+  bool motionRule(int i) {
+    const PlanPoint &a = plan_.points[i - 1], &b = plan_.points[i];
+    const double t = b.time_from_start, dt = b.time_from_start - a.time_from_start;
+    const Eigen::VectorXd va = velocities(i - 1), vb = velocities(i);
+    const int last = int(plan_.points.size()) - 1;
+    for (int end : {i - 1, i})
+      if ((end == 0 || end == last) && velocities(end).cwiseAbs().maxCoeff() > params_.rest_velocity)
+        return fail(ViolationKind::kVelocity, end, plan_.points[end].time_from_start,
+                    std::string("the plan ") + (end == 0 ? "starts" : "ends") + " with the robot moving (" +
+                        num(velocities(end).cwiseAbs().maxCoeff()) + " at point " + std::to_string(end) + ")",
+                    {});
+    const Eigen::VectorXd d = b.positions - a.positions;
+    const double dd = d.squaredNorm();
+    // The velocities as multiples of the segment per second: v = lambda d.
+    double lambda[2] = {0, 0};
+    const Eigen::VectorXd* v[2] = {&va, &vb};
+    for (int e = 0; e < 2; ++e) {
+      lambda[e] = dd > 0 ? v[e]->dot(d) / dd : 0.0;
+      const double off = (*v[e] - lambda[e] * d).norm();
+      if (off > params_.rest_velocity + params_.velocity_tolerance * v[e]->norm() || lambda[e] < -1e-12)
+        return fail(ViolationKind::kVelocity, i - 1 + e, plan_.points[i - 1 + e].time_from_start,
+                    "the velocity at point " + std::to_string(i - 1 + e) + " does not point along the segment " +
+                        std::to_string(i - 1) + " -> " + std::to_string(i) + " (" + num(off) +
+                        " across it): the motion would leave the straight segment",
+                    {});
+    }
+    if (!(dd > 0)) return false;
+    // f(tau) in [0, 1] along the segment, tau = (time - t_a) / dt; m = lambda dt.
+    const double m0 = lambda[0] * dt, m1 = lambda[1] * dt;
+    // f'(tau) = c2 tau^2 + c1 tau + c0; f''(tau) is linear, its extremes at the ends.
+    const double c2 = 3 * m0 + 3 * m1 - 6, c1 = 6 - 4 * m0 - 2 * m1, c0 = m0;
+    auto f1 = [&](double x) { return (c2 * x + c1) * x + c0; };
+    double fmax = std::max(f1(0), f1(1)), fmin = std::min(f1(0), f1(1));
+    if (c2 != 0) {
+      const double x = -c1 / (2 * c2);
+      if (x > 0 && x < 1) fmax = std::max(fmax, f1(x)), fmin = std::min(fmin, f1(x));
+    }
+    if (fmin < -1e-9)
+      return fail(ViolationKind::kVelocity, i, t,
+                  "between points " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                      " the motion runs back along the segment (the velocities overshoot it)",
+                  {});
+    const double f2 = std::max(std::abs(6 - 4 * m0 - 2 * m1), std::abs(-6 + 2 * m0 + 4 * m1));
+    // Speeds first (the sharper fault of a too-fast plan), then accelerations.
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t j = 0; j < model_.joints().size(); ++j) {
+        const robot::Joint& J = model_.joints()[j];
+        if (J.type == robot::JointType::kFixed) continue;
+        const double dq =
+            std::abs(robot::jointValue(model_, int(j), b.positions) - robot::jointValue(model_, int(j), a.positions));
+        if (!(dq > 0)) continue;
+        const double speed = dq * fmax / dt, accel = dq * f2 / (dt * dt);
+        if (pass == 0 && speed > (1 + params_.velocity_tolerance) * J.velocity)
+          return fail(ViolationKind::kVelocity, i, t,
+                      "joint " + J.name + " reaches " + num(speed) + " between points " + std::to_string(i - 1) +
+                          " and " + std::to_string(i) + ", its limit is " + num(J.velocity),
+                      {J.name});
+        if (pass == 1 && accel > (1 + params_.velocity_tolerance) * J.acceleration)
+          return fail(ViolationKind::kAcceleration, i, t,
+                      "joint " + J.name + " accelerates at " + num(accel) + " between points " +
+                          std::to_string(i - 1) + " and " + std::to_string(i) + ", its limit is " +
+                          num(J.acceleration),
+                      {J.name});
+      }
     return false;
   }
 
@@ -658,13 +729,6 @@ class Validator {
 
 }  // namespace
 
-void checkPuzzle(const Plan& plan, const PuzzleIdentity& puzzle) {
-  if (plan.puzzle != puzzle)
-    throw InputError("", "puzzle",
-                     "the plan is for scene '" + plan.puzzle.scene + "' (geometry " + plan.puzzle.geometry_hash +
-                         "), the puzzle's scene is '" + puzzle.scene + "' (geometry " + puzzle.geometry_hash + ")");
-}
-
 const char* toString(ViolationKind kind) { return kKindNames[int(kind)]; }
 
 std::string ValidationReport::str() const {
@@ -684,7 +748,7 @@ std::string ValidationReport::str() const {
 void ValidationParams::validate() const {
   certify.validate();
   for (double v : {opening_tolerance, max_joint_jump, hold_position_tolerance, hold_angle_tolerance, rest_tolerance,
-                   limit_tolerance, velocity_tolerance})
+                   limit_tolerance, velocity_tolerance, rest_velocity})
     REGRIP_CHECK(v > 0 && std::isfinite(v), "validation parameters must be positive and finite");
 }
 

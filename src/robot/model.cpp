@@ -88,6 +88,8 @@ class ModelBuilder {
                          "names robot '" + srdf_->robot + "' but the URDF is robot '" + m_->name_ + "'");
     }
     if (top && top->has("held_joints")) holdJoints((*top)["held_joints"]);
+    if (!options_.joint_limits_file.empty()) readJointLimits(options_.joint_limits_file);
+    defaultLimits();
     assignVariables();
     readArms(top ? &*top : nullptr);
     if (top && top->has("allowed_collisions")) readExplicitAllowed((*top)["allowed_collisions"]);
@@ -225,6 +227,55 @@ class ModelBuilder {
       j.mimic_offset = uj.mimic->offset;
     }
     return j;
+  }
+
+  // A MoveIt-style joint_limits.yaml: per joint, has_velocity_limits / max_velocity
+  // and has_acceleration_limits / max_acceleration override the URDF's. Position
+  // limits stay the URDF's (has_position_limits is accepted and ignored).
+  void readJointLimits(const fs::path& file) {
+    m_->joint_limits_file_ = file;
+    const Reader top = Reader::loadFile(file.string());
+    top.onlyKeys({"joint_limits", "default_velocity_scaling_factor", "default_acceleration_scaling_factor"});
+    const Reader all = top["joint_limits"];
+    all.expectMap();
+    for (auto it = all.node().begin(); it != all.node().end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      const Reader r = all[name];
+      const int j = m_->jointIndex(name);
+      if (j < 0) r.fail("no joint '" + name + "' in " + file_);
+      Joint& J = m_->joints_[j];
+      r.onlyKeys({"has_velocity_limits", "max_velocity", "has_acceleration_limits", "max_acceleration",
+                  "has_position_limits", "min_position", "max_position", "has_effort_limits", "max_effort"});
+      auto limit = [&](const char* has, const char* max, double& out) {
+        if (!r.has(has) || !r[has].boolean()) return;
+        const double v = r[max].number();
+        if (!(v > 0) || !std::isfinite(v)) r[max].fail("must be positive and finite, not " + std::to_string(v));
+        out = v;
+      };
+      limit("has_velocity_limits", "max_velocity", J.velocity);
+      limit("has_acceleration_limits", "max_acceleration", J.acceleration);
+    }
+  }
+
+  // Every moving joint ends with finite limits: the defaults where no file gave one.
+  void defaultLimits() {
+    auto& d = m_->defaulted_;
+    d.default_velocity = options_.default_velocity;
+    d.default_acceleration = options_.default_acceleration;
+    REGRIP_CHECK(d.default_velocity > 0 && std::isfinite(d.default_velocity), "default_velocity must be positive");
+    REGRIP_CHECK(d.default_acceleration > 0 && std::isfinite(d.default_acceleration),
+                 "default_acceleration must be positive");
+    for (Joint& J : m_->joints_) {
+      if (J.type == JointType::kFixed) continue;
+      if (!std::isfinite(J.velocity)) {
+        J.velocity = d.default_velocity;
+        d.velocity.push_back(J.name);
+      }
+      if (!std::isfinite(J.acceleration)) {
+        J.acceleration = d.default_acceleration;
+        d.acceleration.push_back(J.name);
+      }
+    }
   }
 
   // Held joints (groups file `held_joints: {joint: value}`) become fixed joints
@@ -768,6 +819,21 @@ Configuration RobotModel::linkPose(const Eigen::VectorXd& q, int link) const {
   ws.q = q;
   updateKinematics(*this, Configuration::identity(), ws);
   return ws.X_WL.at(link).configuration();
+}
+
+void addDescription(Fnv1a& h, const RobotModel& model) {
+  h.addFile(model.urdfFile());
+  for (const auto& m : model.meshFiles()) h.addFile(m);
+  h.addFile(model.groupsFile());
+  // Absent before SRDF support, so stores of a robot without one keep their zone inputs hash.
+  if (!model.srdfFile().empty()) h.addFile(model.srdfFile());
+  if (!model.jointLimitsFile().empty()) h.addFile(model.jointLimitsFile());
+}
+
+std::string descriptionHash(const RobotModel& model) {
+  Fnv1a h;
+  addDescription(h, model);
+  return h.hex();
 }
 
 }  // namespace regrip::robot

@@ -231,6 +231,19 @@ std::string Scene::geometryHash() const {
   return h.h.hex();
 }
 
+std::string problemHash(const Problem& problem) {
+  Hasher h;
+  h.pose(problem.start);
+  h.pose(problem.goal);
+  h.num(double(problem.obstacles.size()));
+  for (const auto& o : problem.obstacles) {
+    h.str(o.name);
+    h.shape(o.shape);
+    h.pose(o.pose);
+  }
+  return h.h.hex();
+}
+
 Scene loadScene(const fs::path& file) {
   const Reader top = Reader::loadFile(file.string());
   top.onlyKeys(

@@ -6,13 +6,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "app/cli_run.hpp"
@@ -117,6 +121,55 @@ TEST_F(Cli, SceneExportWritesObjFiles) {
   std::string s{std::istreambuf_iterator<char>(in), {}};
   for (const char* o : {"o card", "o ridge", "o stand", "o block", "o ring"})
     EXPECT_NE(s.find(o), std::string::npos) << o;
+}
+
+// The vertices of each object ("o NAME") of an OBJ file, as bounds {min, max}.
+std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> objBounds(const fs::path& file) {
+  std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> out;
+  std::ifstream in(file);
+  std::string line, name;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "o") {
+      ls >> name;
+      const double inf = std::numeric_limits<double>::infinity();
+      out[name] = {Eigen::Vector3d::Constant(inf), Eigen::Vector3d::Constant(-inf)};
+    } else if (tag == "v" && out.count(name)) {
+      Eigen::Vector3d v;
+      ls >> v.x() >> v.y() >> v.z();
+      out[name].first = out[name].first.cwiseMin(v);
+      out[name].second = out[name].second.cwiseMax(v);
+    }
+  }
+  return out;
+}
+
+// --problem: scene.obj holds that problem's obstacles (change_obstacle's block, a
+// 0.06 x 0.06 x 0.15 m box centred at z = 0.175), and only its start and goal are
+// written; without it scene.obj is the fixed objects alone, as before.
+TEST_F(Cli, SceneExportWithAProblemWritesItsObstaclesIntoTheScene) {
+  const fs::path with = dir_ / "with", without = dir_ / "without";
+  auto r = run("scene export --problem change_obstacle -o " + with.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto scene = objBounds(with / "scene.obj");
+  ASSERT_TRUE(scene.count("block")) << r.out;
+  EXPECT_TRUE(scene.count("card"));
+  EXPECT_FALSE(scene.count("ring"));  // the movable object is in the start and goal files only
+  const auto& [lo, hi] = scene.at("block");
+  EXPECT_TRUE(lo.isApprox(Eigen::Vector3d(-0.03, -0.03, 0.1), 1e-6)) << lo.transpose();
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(0.03, 0.03, 0.25), 1e-6)) << hi.transpose();
+  EXPECT_TRUE(fs::exists(with / "change_obstacle_start.obj"));
+  EXPECT_TRUE(fs::exists(with / "change_obstacle_goal.obj"));
+  EXPECT_FALSE(fs::exists(with / "change_start.obj"));
+  r = run("scene export -o " + without.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(objBounds(without / "scene.obj").count("block"));
+  EXPECT_TRUE(objBounds(without / "change_obstacle_start.obj").count("block"));
+  r = run("scene export --problem nosuch -o " + (dir_ / "bad").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("nosuch"), std::string::npos) << r.out;
 }
 
 // bench object --perturb: the JSON's schema, counts within [0, N], one record per

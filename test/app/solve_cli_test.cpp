@@ -5,15 +5,19 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <vector>
 
 #include "app/cli_run.hpp"
+#include "regrip/grasps/grasp_set.hpp"
 #include "regrip/roadmap/store.hpp"
 #include "regrip/scene/scene.hpp"
 
@@ -141,6 +145,79 @@ TEST_F(SolveCli, BadInputIsStatusTwoNamingTheField) {
   r = run(dir_ / "cache", "solve --problem change --time -1");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("time"), std::string::npos) << r.out;
+}
+
+// A plan is self-contained (docs/formats.md, "Plan"): one made for robot_far.yaml is
+// refused by `plan validate` and `view` with the puzzle's robot.yaml, naming the plan
+// file, the field and the robot file to pass, and accepted with it; a grasp set
+// without a grasp the plan uses, or with one grasp fewer, is refused naming --grasps.
+TEST_F(SolveCli, APlanForTheFarPlacementIsCheckedAndDrawnOnlyWithItsRobotFile) {
+  const fs::path cache = dir_ / "cache";
+  const std::string far = (regrip::scene::bundledPuzzleDir() / "robot_far.yaml").string();
+  const std::string plan = (dir_ / "far.json").string(), html = (dir_ / "far.html").string();
+  auto r = run(cache, "solve --robot " + far + " --problem change -o " + plan);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(readJson(plan)["robot"]["robot_file"], far);
+
+  r = run(cache, "plan validate " + plan);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(plan + ": field 'robot.base_pose'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pass --robot " + far), std::string::npos) << r.out;
+  r = run(cache, "plan validate --robot " + far + " " + plan);
+  EXPECT_EQ(r.status, 0) << r.out;
+  r = run(cache, "view --plan " + plan + " -o " + html);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(plan + ": field 'robot.base_pose'"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(html));
+  r = run(cache, "view --plan " + plan + " --robot " + far + " -o " + html);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(html));
+
+  // --grasps: the set it was made with passes ...
+  const fs::path bundled = regrip::scene::bundledPuzzleDir() / "grasps.yaml";
+  r = run(cache, "plan validate --robot " + far + " --grasps " + bundled.string() + " " + plan);
+  EXPECT_EQ(r.status, 0) << r.out;
+  // ... the set without the plan's first grasp names it, the set without a grasp it
+  // does not use names the set's hash; both say to pass --grasps.
+  const std::string used = readJson(plan)["grasps"][0]["id"];
+  const regrip::grasps::GraspSet set = regrip::grasps::loadGraspSet(bundled);
+  auto without = [&](const std::function<bool(const regrip::grasps::Grasp&)>& drop, const std::string& name) {
+    regrip::grasps::GraspSet s = set;
+    const auto it = std::find_if(s.grasps.begin(), s.grasps.end(), drop);
+    EXPECT_NE(it, s.grasps.end());
+    s.grasps.erase(it);
+    const fs::path f = dir_ / name;
+    regrip::grasps::writeGraspSet(s, f);
+    return f.string();
+  };
+  const std::string no_used = without([&](const auto& g) { return g.id == used; }, "no_used.yaml");
+  r = run(cache, "plan validate --robot " + far + " --grasps " + no_used + " " + plan);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(plan + ": field 'grasps[0].id'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pass --grasps"), std::string::npos) << r.out;
+  std::set<std::string> ids;
+  for (const auto& g : readJson(plan)["grasps"]) ids.insert(g["id"].get<std::string>());
+  const std::string no_unused = without([&](const auto& g) { return !ids.count(g.id); }, "no_unused.yaml");
+  r = run(cache, "view --plan " + plan + " --robot " + far + " --grasps " + no_unused + " -o " + html);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(plan + ": field 'grasp_set_hash'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pass --grasps"), std::string::npos) << r.out;
+}
+
+// --grasps FILE works as solve's on every command that loads the robot: a grasp set
+// that does not load is bad input naming the file, before any store is built.
+TEST_F(SolveCli, ABadGraspSetIsStatusTwoNamingTheFileOnEveryCommandThatLoadsTheRobot) {
+  const auto bad = dir_ / "bad_grasps.yaml";
+  std::ofstream(bad) << "format: regrip-grasps/1\nobject: ring\ngrasps: [{id: g}]\n";
+  for (const std::string& cmd : std::vector<std::string>{
+           "solve --problem change", "grasps check", "zones build --store " + (dir_ / "s.db").string(),
+           "bench solve --problem change --runs 1", "bench table1 --runs 1", "bench table2",
+           "view -o " + (dir_ / "v.html").string(), "plan identity --problem change"}) {
+    const auto r = run(dir_ / "cache", cmd + " --grasps " + bad.string());
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find(bad.string()), std::string::npos) << cmd << ": " << r.out;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "cache" / "regrip"));
 }
 
 // --robot FILE (another placement, docs/solve.md): a missing or malformed robot

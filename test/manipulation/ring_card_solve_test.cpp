@@ -8,7 +8,7 @@
 #include "regrip/grasps/feasibility.hpp"
 #include "regrip/grasps/setup.hpp"
 #include "regrip/grasps/zones.hpp"
-#include "regrip/manipulation/plan_check.hpp"
+#include "regrip/manipulation/plan_identity.hpp"
 #include "regrip/manipulation/solve.hpp"
 #include "regrip/object_planning/object_query.hpp"
 #include "regrip/ompl_support/seed.hpp"

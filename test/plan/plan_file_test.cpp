@@ -51,7 +51,7 @@ TEST(PlanFile, WriteThenReadGivesTheSamePlan) {
   EXPECT_TRUE(back == samplePlan());
   EXPECT_EQ(back.summary.grasps_tested, 17);
   EXPECT_EQ(back.segments.size(), samplePlan().segments.size());
-  EXPECT_EQ(nlohmann::json::parse(slurp(f))["format"], "regrip-plan/1");
+  EXPECT_EQ(nlohmann::json::parse(slurp(f))["format"], "regrip-plan/2");
 }
 
 TEST(PlanFile, JointNamesAreEveryActuatedJointInVariableOrder) {
@@ -77,7 +77,7 @@ TEST(PlanFile, AWrongVersionAMissingFieldANanAreInputErrorsNamingTheField) {
   const fs::path f = tempDir() / "bad.json";
   auto write = [&](const nlohmann::json& j) { std::ofstream(f) << j.dump(); };
   nlohmann::json j = toJson(samplePlan());
-  j["format"] = "regrip-plan/2";
+  j["format"] = "regrip-plan/3";
   write(j);
   expectInputError(f, "format");
 
@@ -118,33 +118,59 @@ TEST(PlanFile, AWrongVersionAMissingFieldANanAreInputErrorsNamingTheField) {
   expectInputError(f, "points[0].object.q");
 }
 
-TEST(TimeStamps, EachSegmentTakesWhatItsSlowestJointNeeds) {
+TEST(Timing, LimitsComeFromTheUrdfAndTheJointLimitsFile) {
   const auto& model = *Setup::get().pr.model;
-  auto var = [&](const char* joint) { return model.joints()[model.jointIndex(joint)].variable; };
-  // URDF limits: shoulder pan 3.48 rad/s, gripper finger 0.2 m/s, wrist roll none (continuous).
+  // URDF limits: shoulder pan 3.48 rad/s, gripper finger 0.2 m/s; the wrist roll has
+  // none in the URDF and 3.6 rad/s in data/robots/pr2_arms/joint_limits.yaml, found
+  // beside its groups file; every acceleration is that file's 2.
   EXPECT_DOUBLE_EQ(model.joints()[model.jointIndex("l_shoulder_pan_joint")].velocity, 3.48);
   EXPECT_DOUBLE_EQ(model.joints()[model.jointIndex("l_gripper_l_finger_joint")].velocity, 0.2);
-  EXPECT_FALSE(std::isfinite(model.joints()[model.jointIndex("l_wrist_roll_joint")].velocity));
+  EXPECT_DOUBLE_EQ(model.joints()[model.jointIndex("l_wrist_roll_joint")].velocity, 3.6);
+  EXPECT_DOUBLE_EQ(model.joints()[model.jointIndex("l_shoulder_pan_joint")].acceleration, 2.0);
+  EXPECT_TRUE(model.defaultedLimits().velocity.empty());
+  EXPECT_TRUE(model.defaultedLimits().acceleration.empty());
+}
 
+TEST(Timing, ARunFromRestToRestFollowsTheTrapezoid) {
+  const auto& model = *Setup::get().pr.model;
+  auto var = [&](const char* joint) { return model.joints()[model.jointIndex(joint)].variable; };
+  const int pan = var("l_shoulder_pan_joint");
+  const double A = model.joints()[model.jointIndex("l_shoulder_pan_joint")].acceleration;  // 2 rad/s^2
   const Eigen::VectorXd q0 = model.defaultVariables();
-  Eigen::VectorXd q1 = q0, q2, q3, q4;
-  q1[var("l_shoulder_pan_joint")] += 0.348;  // 0.1 s at 3.48 rad/s
-  q2 = q1;
-  q2[var("r_gripper_l_finger_joint")] += 0.01;  // 0.05 s at 0.2 m/s
-  q2[var("r_shoulder_pan_joint")] += 0.0348;    // 0.01 s: the finger is slower
-  q3 = q2;                                      // no motion: the minimum, 0.01 s
-  q4 = q3;
-  q4[var("l_wrist_roll_joint")] += 0.5;  // no URDF limit: default 1 rad/s, 0.5 s
-  const auto t = timeStamps(model, {q0, q1, q2, q3, q4}, {}, 2.0);
-  ASSERT_EQ(t.size(), 5u);
-  EXPECT_DOUBLE_EQ(t[0], 2.0);
-  EXPECT_NEAR(t[1] - t[0], 0.1, 1e-12);
-  EXPECT_NEAR(t[2] - t[1], 0.05, 1e-12);
-  EXPECT_NEAR(t[3] - t[2], 0.01, 1e-12);
-  EXPECT_NEAR(t[4] - t[3], 0.5, 1e-12);
-  // Half the speed, twice the time.
-  const auto slow = timeStamps(model, {q0, q1}, {.velocity_scale = 0.5});
-  EXPECT_NEAR(slow[1], 0.2, 1e-12);
+  // One segment of 0.348 rad alone: the smooth step, 6 L / T^2 <= A and 1.5 L / T <= V:
+  // T = max(1.5 * 0.348 / 3.48, sqrt(6 * 0.348 / A)).
+  Eigen::VectorXd q1 = q0;
+  q1[pan] += 0.348;
+  const Timing one = timeTrajectory(model, {q0, q1}, {}, 2.0);
+  EXPECT_DOUBLE_EQ(one.time[0], 2.0);
+  EXPECT_NEAR(one.time[1] - 2.0, std::max(0.15, std::sqrt(6 * 0.348 / A)), 1e-12);
+  EXPECT_EQ(one.velocity[0].norm(), 0.0);
+  EXPECT_EQ(one.velocity[1].norm(), 0.0);
+  // 1 rad in 10 equal steps: the triangle (1 rad < V^2 / A), accelerating at A to
+  // sqrt(A * 1 rad) at the middle and braking: T = 2 sqrt(1 / A).
+  std::vector<Eigen::VectorXd> line;
+  for (int k = 0; k <= 10; ++k) {
+    line.push_back(q0);
+    line.back()[pan] += 0.1 * k;
+  }
+  const Timing tri = timeTrajectory(model, line);
+  EXPECT_NEAR(tri.time.back(), 2 * std::sqrt(1 / A), 1e-9);
+  EXPECT_NEAR(tri.velocity[5][pan], std::sqrt(A), 1e-9);
+  EXPECT_NEAR(tri.time[5], std::sqrt(1 / A), 1e-9);  // the peak half-way in time too
+  EXPECT_EQ(tri.velocity.back().norm(), 0.0);
+  // A corner (the next step turns the lift joint instead) is a stop: velocity 0 there.
+  std::vector<Eigen::VectorXd> corner = {line[0], line[1], line[2]};
+  corner.push_back(line[2]);
+  corner.back()[var("l_shoulder_lift_joint")] += 0.1;
+  const Timing c = timeTrajectory(model, corner);
+  EXPECT_GT(c.velocity[1].norm(), 0.0);
+  EXPECT_EQ(c.velocity[2].norm(), 0.0);
+  // A pause takes the minimum segment time.
+  const Timing pause = timeTrajectory(model, {q0, q0});
+  EXPECT_NEAR(pause.time[1], TimingParams{}.min_segment_s, 1e-15);
+  // Half the acceleration: sqrt(2) x the time of the triangle.
+  const Timing slow = timeTrajectory(model, line, {.acceleration_scale = 0.5});
+  EXPECT_NEAR(slow.time.back(), 2 * std::sqrt(2 / A), 1e-9);
 }
 
 TEST(ObjectPathFile, RoundTripAndErrorsNameTheField) {

@@ -13,6 +13,8 @@
 
 #include "regrip/core/interpolation.hpp"
 #include "regrip/grasps/setup.hpp"
+#include "regrip/manipulation/plan_identity.hpp"
+#include "regrip/plan/identity.hpp"
 #include "regrip/plan/plan.hpp"
 #include "regrip/plan/validate.hpp"
 #include "regrip/robot/ik.hpp"
@@ -29,22 +31,10 @@ struct Setup {
   collision::CollisionWorld world;
   ValidationInputs in;
   explicit Setup(scene::Puzzle p)
-      : pz(std::move(p)), pr(grasps::loadPuzzleRobot(pz)), world(pz.worldFor(pz.problems.get("carry"))) {
-    const scene::Problem& problem = pz.problems.get("carry");
-    in.model = pr.model;
-    in.X_WR = pr.X_WR;
-    in.world = &world;
-    in.start = problem.start;
-    in.goal = problem.goal;
-    for (const auto& g : pr.grasps.grasps) {
-      in.grasps[g.id] = g.grasp_pose;
-      in.grasp_openings[g.id] = g.opening;
-    }
-    in.touch_max_gap = pr.grasps.touch.max_gap;
-    in.touch_max_depth = pr.grasps.touch.max_depth;
-    in.puzzle = {pz.scene.name, pz.scene.geometryHash()};
-    in.problem = problem.name;
-  }
+      : pz(std::move(p)),
+        pr(grasps::loadPuzzleRobot(pz)),
+        world(pz.worldFor(pz.problems.get("carry"))),
+        in(manipulation::validationInputs(pz, pz.problems.get("carry"), pr, world)) {}
   static const Setup& get() {
     static const std::unique_ptr<Setup> s = std::make_unique<Setup>(scene::loadPuzzle(puzzleDir()));
     return *s;
@@ -153,12 +143,11 @@ class PlanBuilder {
 
   Plan build(const TimingParams& timing = {}) const {
     Plan p;
-    p.problem = s_.in.problem;
-    p.puzzle = s_.in.puzzle;
-    p.robot = m_.name();
     p.joint_names = jointNames(m_);
-    const std::vector<double> t = timeStamps(m_, qs_, timing);
-    for (std::size_t i = 0; i < qs_.size(); ++i) p.points.push_back({qs_[i], t[i], objects_[i], holds_[i]});
+    const Timing t = timeTrajectory(m_, qs_, timing);
+    for (std::size_t i = 0; i < qs_.size(); ++i)
+      p.points.push_back({qs_[i], t.time[i], t.velocity[i], objects_[i], holds_[i]});
+    setPlanIdentity(p, s_.in.identity);  // after the points: it lists the grasps they hold
     p.segments = segments_;
     p.summary.grasp_switches = 2;
     return p;

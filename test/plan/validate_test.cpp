@@ -297,10 +297,49 @@ TEST(ValidatePlan, TimeStampsTooTightForTheVelocityLimitsAreCaught) {
   // The first stretch opens the left gripper at the minimum segment time or at its
   // finger's 0.2 m/s; transits run their slowest joint at its URDF limit: halving
   // every time stamp doubles every speed.
-  for (auto& pt : p.points) pt.time_from_start *= 0.5;
+  // Twice as fast throughout: time stamps halved, velocities doubled. The first run
+  // opens the left gripper (4 steps, 15 mm of finger travel) accelerating at its
+  // 2 m/s^2; twice as fast its smooth-step ... peaks above the finger's 0.2 m/s.
+  for (auto& pt : p.points) {
+    pt.time_from_start *= 0.5;
+    pt.velocities *= 2.0;
+  }
   const ValidationReport r = check(p);
   ASSERT_FALSE(r.valid);
   EXPECT_EQ(r.kind, ViolationKind::kVelocity) << r.str();
+}
+
+TEST(ValidatePlan, AStopWithoutBrakingIsAnAccelerationOverTheLimit) {
+  // The first run opens the left gripper in 4 equal steps from rest. Stopping dead at
+  // the end of its first step (velocity 0 there) makes that step a smooth step of the
+  // same duration: 6 l / dt^2 with dt = 2 l / u1 and u1 = sqrt(2 A l) is 3 A, three
+  // times the limit, while its speed (0.75 u1) stays under the finger's 0.2 m/s.
+  Plan p = validPlan();
+  ASSERT_GT(p.points[1].velocities.norm(), 0.0);
+  p.points[1].velocities.setZero();
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kAcceleration) << r.str();
+  EXPECT_EQ(r.point, 1);
+  EXPECT_EQ(r.bodies, std::vector<std::string>{"l_gripper_l_finger_joint"});
+}
+
+TEST(ValidatePlan, AVelocityAcrossTheSegmentOrAPlanStartingInMotionIsCaught) {
+  const auto& model = *Setup::get().pr.model;
+  const int pan = model.joints()[model.jointIndex("r_shoulder_pan_joint")].variable;
+  Plan p = validPlan();
+  p.points[1].velocities[pan] = 0.01;  // the right arm does not move on this stretch
+  const ValidationReport r = check(p);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kVelocity) << r.str();
+  EXPECT_EQ(r.point, 1);
+  EXPECT_NE(r.what.find("does not point along"), std::string::npos) << r.str();
+  Plan q = validPlan();
+  q.points[0].velocities = q.points[1].velocities;
+  const ValidationReport rq = check(q);
+  ASSERT_FALSE(rq.valid);
+  EXPECT_EQ(rq.kind, ViolationKind::kVelocity) << rq.str();
+  EXPECT_EQ(rq.point, 0);
 }
 
 TEST(ValidatePlan, AJointJumpIsCaught) {
@@ -401,7 +440,11 @@ TEST(ValidatePlan, AGripperMovingWhileItsArmHoldsIsCaught) {
   const int h = firstHold(q);
   const int v = Setup::get().pr.model->arm(Setup::get().pr.model->armIndex("left")).variables[0];
   for (int i = h - 3; i < h; ++i) q.points[i].positions[v] += 1e-3;
-  const ValidationReport rq = check(q);
+  // The shifted points no longer fit their velocities: the motion rules are relaxed
+  // here so that the gripper rule is what speaks.
+  ValidationParams relaxed;
+  relaxed.velocity_tolerance = 1e9;
+  const ValidationReport rq = validatePlan(q, Setup::get().in, relaxed);
   ASSERT_FALSE(rq.valid);
   EXPECT_EQ(rq.kind, ViolationKind::kGripperMotion) << rq.str();
   EXPECT_EQ(rq.point, h);

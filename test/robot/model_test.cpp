@@ -130,6 +130,51 @@ TEST(Model, MalformedInputNamesTheFileAndTheField) {
   EXPECT_EQ(e.field(), "arms[0].tip_lnk");
 }
 
+TEST(Model, AJointLimitsFileOverridesTheUrdfAndTheRestGetNamedDefaults) {
+  // Without a file: the roll joints (continuous, no URDF <limit>) get the default
+  // speed, every joint the default acceleration, and the model names them.
+  const auto plain = RobotModel::load(test::pr2Urdf(), test::pr2Groups());
+  const auto& d = plain->defaultedLimits();
+  EXPECT_EQ(d.velocity, (std::vector<std::string>{"l_forearm_roll_joint", "l_wrist_roll_joint",
+                                                   "r_forearm_roll_joint", "r_wrist_roll_joint"}));
+  EXPECT_EQ(plain->joints()[plain->jointIndex("l_wrist_roll_joint")].velocity, LoadOptions{}.default_velocity);
+  EXPECT_EQ(plain->joints()[plain->jointIndex("l_elbow_flex_joint")].acceleration, LoadOptions{}.default_acceleration);
+  // A file in MoveIt's format: its limits win over the URDF's, only where has_* is true.
+  const fs::path dir = fs::temp_directory_path() / ("regrip_limits_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path f = dir / "joint_limits.yaml";
+  std::ofstream(f) << "joint_limits:\n"
+                      "  l_wrist_roll_joint: {has_velocity_limits: true, max_velocity: 3.6}\n"
+                      "  l_shoulder_pan_joint: {has_velocity_limits: false, max_velocity: 9.0,"
+                      " has_acceleration_limits: true, max_acceleration: 5.0}\n";
+  LoadOptions o;
+  o.joint_limits_file = f;
+  const auto m = RobotModel::load(test::pr2Urdf(), test::pr2Groups(), o);
+  EXPECT_EQ(m->joints()[m->jointIndex("l_wrist_roll_joint")].velocity, 3.6);
+  EXPECT_EQ(m->joints()[m->jointIndex("l_shoulder_pan_joint")].velocity, 3.48);  // has_velocity_limits: false
+  EXPECT_EQ(m->joints()[m->jointIndex("l_shoulder_pan_joint")].acceleration, 5.0);
+  EXPECT_EQ(m->defaultedLimits().velocity.size(), 3u);
+  // Bad input names the file and the field.
+  auto error = [&](const std::string& text) {
+    std::ofstream(f) << text;
+    try {
+      (void)RobotModel::load(test::pr2Urdf(), test::pr2Groups(), o);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), f.string());
+      return e.field();
+    }
+    ADD_FAILURE() << "no error for: " << text;
+    return std::string();
+  };
+  EXPECT_EQ(error("joint_limits:\n  nope_joint: {has_velocity_limits: true, max_velocity: 1}\n"),
+            "joint_limits.nope_joint");
+  EXPECT_EQ(error("joint_limits:\n  l_wrist_roll_joint: {has_velocity_limits: true, max_velocity: -1}\n"),
+            "joint_limits.l_wrist_roll_joint.max_velocity");
+  EXPECT_EQ(error("joint_limits:\n  l_wrist_roll_joint: {has_velocity_limits: maybe, max_velocity: 1}\n"),
+            "joint_limits.l_wrist_roll_joint.has_velocity_limits");
+  fs::remove_all(dir);
+}
+
 // A copy of the bundled puzzle whose robot (or grasp set) is broken: the CLI must
 // exit with status 2 and name the file.
 class BrokenPuzzle : public ::testing::Test {

@@ -53,13 +53,15 @@ const noRobot = join(out, 'change_no_robot.html');
 regripOk(['view', '--store', store, '--path', pathFile, '--no-robot', '-o', noRobot]);
 pages.push({ name: 'change_no_robot', html: noRobot, problem: 'change', store, path: pathFile });
 
-// 5. A two-arm plan for `change`, made by hand (regrip-plan/1, docs/formats.md): the
+// 5. A two-arm plan for `change`, made by hand (regrip-plan/2, docs/formats.md): the
 //    left arm moves from home and takes the ring, carries it, the right arm comes,
 //    both hold (the hand-off), the left lets go and retreats, the right carries it on.
 //    The object pose while an arm holds is that arm's tool pose · grasp⁻¹, the tool
 //    pose from `regrip view --joints` pages (FK in C++), the grasp pose from the
 //    store's grasp set; the right arm keeps the object where the left left it (its
 //    grasp id is a label: the plan is well formed, not valid for `plan validate`).
+//    What it was made with (robot, placement, grasps, problem) is copied from
+//    `regrip plan identity`, as a program writing plans for regrip would.
 const home = pageData(join(out, 'change.html'));
 const robot = home.robot;
 const armOf = (name) => robot.arms.find((a) => a.name === name);
@@ -83,7 +85,8 @@ const graspIds = (arm) => zones.arms.find((a) => a.name === arm).grasp_ids;
 const gL = graspIds('left')[0];
 const gR = graspIds('right')[graspIds('right').length - 1];
 const graspPose = (id) => zones.grasps.find((g) => g.id === id).pose;
-const sceneLine = regripOk(['scene', 'check']).stdout.match(/scene '([^']+)', geometry hash ([0-9a-f]+)/);
+const identity = JSON.parse(regripOk(['plan', 'identity', '--problem', 'change']).stdout);
+const planGrasp = (arm, id) => identity.grasps.find((g) => g.arm === arm && g.id === id);
 const qL1 = withArm(q0, 'left', [0.6, 0.1, 0, -1.2, 0, -0.8, 0], 0.04);
 const qL2 = withArm(qL1, 'left', [0.3, 0.3, 0.2, -1.0, 0.3, -0.6, 0.4], 0.0);
 const qR1 = withArm(qL2, 'right', [-0.5, 0.2, 0, -1.1, 0, -0.7, 0], 0.04);
@@ -109,10 +112,12 @@ const planPoints = [
 ];
 const planFile = join(out, 'change_plan.json');
 const planJson = {
-  format: 'regrip-plan/1',
-  problem: 'change',
-  puzzle: { scene: sceneLine[1], geometry_hash: sceneLine[2] },
-  robot: robot.name,
+  format: 'regrip-plan/2',
+  problem: identity.problem,
+  puzzle: identity.puzzle,
+  robot: identity.robot,
+  grasps: [planGrasp('left', gL), planGrasp('right', gR)],
+  grasp_set_hash: identity.grasp_set_hash,
   joint_names: robot.joint_names,
   points: planPoints,
   segments: [

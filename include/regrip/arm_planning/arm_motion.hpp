@@ -44,8 +44,10 @@ struct ArmMotionParams {
   /// shortcutPath, collapseCloseVertices), in rounds until a round gains nothing.
   bool shortcut = true;
   /// Wall-clock guard for shortcutting [s], checked between rounds; the path so far
-  /// is kept when it is reached.
-  double simplify_time_s = 1.0;
+  /// is kept when it is reached. A guard, not a budget: with certified motions a round
+  /// can take a second on a loaded machine, and a guard that binds makes the plan
+  /// depend on timing (the rounds themselves end by at most 20, or a round gaining nothing).
+  double simplify_time_s = 10.0;
 
   /// @throws InputError (field = the member's name) on an unknown planner or a
   ///         non-positive or non-finite budget or resolution.

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -26,6 +27,10 @@ class Fnv1a {
   Fnv1a& add(std::string_view s) { return add(s.data(), s.size()); }
   Fnv1a& add(double v) { return add(&v, sizeof v); }
   Fnv1a& add(std::uint64_t v) { return add(&v, sizeof v); }
+  /// A file as its name (not its directory), its length and its bytes, so that
+  /// moving text from one file to the next changes the hash; a file that cannot be
+  /// read adds its name and "<missing>".
+  Fnv1a& addFile(const std::filesystem::path& file);
   std::uint64_t value() const { return h_; }
   /// 16 lower-case hex digits.
   std::string hex() const {

@@ -41,6 +41,7 @@ class Reader {
   double positive() const;
   int integer() const;
   std::string string() const;
+  bool boolean() const;  ///< true or false
   Eigen::Vector3d vec3() const;
   Eigen::Vector2d vec2() const;
   /// {p: [x, y, z], q: [w, x, y, z]} or {p: ..., rpy: [roll, pitch, yaw]} (radians,

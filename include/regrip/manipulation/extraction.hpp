@@ -32,12 +32,14 @@ namespace regrip::manipulation {
 
 /// Arm motion parameters for transits and parks: a full-robot collision check
 /// costs tens of microseconds, so the check budget is 20,000 (about a second),
-/// not arm_planning's generic default; the wall-time guard only ends runaway work.
+/// not arm_planning's generic default; the wall-time guards only end runaway work.
+/// They must not bind in normal use, or the plan depends on the machine's load:
+/// shortcutting with certified motions takes 1-2 s on a loaded machine, so its
+/// guard is arm_planning's 10 s, not less.
 inline arm_planning::ArmMotionParams extractionArmParams() {
   arm_planning::ArmMotionParams p;
   p.check_budget = 20000;
-  p.time_budget_s = 10.0;
-  p.simplify_time_s = 0.5;
+  p.time_budget_s = 30.0;
   return p;
 }
 

@@ -3,10 +3,15 @@
 // trajectory of every actuated joint of the robot (both arms and grippers), after
 // trajectory_msgs/JointTrajectory (`joint_names`, `points` with `positions` and
 // `time_from_start`), with the object's pose and who holds it (which arms, with
-// which grasp) at every point, labelled segments, the problem and puzzle it solves,
-// and a summary of how it was found (paper Table I's stage times and counts).
+// which grasp) at every point, labelled segments, and a summary of how it was found
+// (paper Table I's stage times and counts). It is self-contained: it names the
+// problem and puzzle it solves and carries the identity of what it was made with --
+// the robot (its description's hash, where it stands, the robot file), every grasp
+// it uses (transform and openings) and the grasp set's hash -- so that `plan
+// validate` and `view` can refuse a plan made for another placement, robot, grasp set
+// or problem and say which option to pass (identity.hpp).
 //
-// One JSON file, format regrip-plan/1, written atomically (a temporary file in the
+// One JSON file, format regrip-plan/2, written atomically (a temporary file in the
 // same directory, then a rename: a crash never leaves half a plan) and read
 // strictly: anything malformed is an InputError naming the file and the field.
 #include <Eigen/Core>
@@ -21,7 +26,7 @@
 
 namespace regrip::plan {
 
-inline constexpr const char* kPlanFormat = "regrip-plan/1";
+inline constexpr const char* kPlanFormat = "regrip-plan/2";
 
 /// What a stretch of the plan does (docs/architecture.md, "regrip solve").
 enum class SegmentLabel { kTransit, kApproach, kGrasp, kTransfer, kHandoff, kRelease, kRetreat, kPark };
@@ -39,6 +44,11 @@ struct Hold {
 struct PlanPoint {
   Eigen::VectorXd positions;   ///< one value per Plan::joint_names [rad] or [m]
   double time_from_start = 0;  ///< [s], non-decreasing along the plan
+  /// The joints' velocities at this point, as JointTrajectory's `velocities` [rad/s or
+  /// m/s]; between two points the motion is the cubic Hermite curve of positions and
+  /// velocities (what a ROS trajectory controller runs), along the straight segment
+  /// when both velocities point along it. Empty in a file: at rest.
+  Eigen::VectorXd velocities;
   Configuration object;        ///< X_WO: the object's pose in the world (fixed object's frame)
   /// The arms that hold the object at this point (none, one, or both during a
   /// hand-off), in the robot's arm order.
@@ -53,11 +63,36 @@ struct Segment {
   bool operator==(const Segment&) const = default;
 };
 
-/// Which puzzle the plan is for: the validator refuses a plan for another scene.
+/// Which puzzle the plan is for: the validator refuses a plan for another scene, or
+/// for its problem as it was before its start, goal or obstacles changed.
 struct PuzzleIdentity {
   std::string scene;          ///< Scene::name
   std::string geometry_hash;  ///< Scene::geometryHash()
+  std::string problem_hash;   ///< scene::problemHash of the plan's problem
   bool operator==(const PuzzleIdentity&) const = default;
+};
+
+/// Which robot the plan moves and where it stands.
+struct RobotIdentity {
+  std::string name;              ///< RobotModel::name()
+  std::string description_hash;  ///< robot::descriptionHash(): URDF, meshes, groups file, SRDF
+  Configuration base_pose;       ///< X_WR: the robot's root link in the world (the robot file's base_pose)
+  /// The robot file as it was given (`solve --robot`, or the puzzle's robot.yaml):
+  /// informational, named in the messages that say which --robot to pass, never compared.
+  std::string robot_file;
+  bool operator==(const RobotIdentity& o) const;
+};
+
+/// One grasp the plan uses, as the grasp set gave it for one arm: what the plan
+/// holds the object with, so the plan can be checked (and drawn) against the set
+/// it was made with.
+struct PlanGrasp {
+  std::string arm;               ///< the arm's name (groups file)
+  std::string id;                ///< the grasp's id (grasp set)
+  Configuration X_OT;            ///< grasp_pose: the tool frame in the object's frame
+  double opening = 0;            ///< grasp_posture: the closed finger opening [m]
+  double pre_grasp_opening = 0;  ///< pre_grasp_posture: the opening while approaching [m]
+  bool operator==(const PlanGrasp& o) const;
 };
 
 /// How the plan was found (paper Table I). Times in seconds.
@@ -76,7 +111,11 @@ struct PlanSummary {
 struct Plan {
   std::string problem;  ///< the problem's name in the puzzle's problems file
   PuzzleIdentity puzzle;
-  std::string robot;  ///< RobotModel::name()
+  RobotIdentity robot;
+  /// The grasps the plan uses, each (arm, id) once: every point's `holding` names
+  /// one of them (solve writes exactly those, in the order of first use).
+  std::vector<PlanGrasp> grasps;
+  std::string grasp_set_hash;  ///< GraspSet::hash() of the set the grasps are from
   /// Every actuated, non-mimic joint of the robot, in the model's variable order.
   std::vector<std::string> joint_names;
   std::vector<PlanPoint> points;
@@ -89,9 +128,15 @@ struct Plan {
 std::vector<std::string> jointNames(const robot::RobotModel& model);
 
 nlohmann::json toJson(const Plan& plan);
-/// @throws InputError(file, field) for a wrong or missing `format`, a missing field,
-/// a wrong type, a non-finite number, a positions list of the wrong length, time
-/// stamps that decrease, a segment outside the points, an unknown label.
+/// The identity parts of a plan file, as toJson(Plan) writes them (docs/formats.md, "Plan").
+nlohmann::json toJson(const PuzzleIdentity& puzzle);
+nlohmann::json toJson(const RobotIdentity& robot);
+nlohmann::json toJson(const PlanGrasp& grasp);
+/// @throws InputError(file, field) for a wrong or missing `format` (regrip-plan/1
+/// too: it lacks the robot's placement and the grasps; solve again), a missing
+/// field, a wrong type, a non-finite number, a positions list of the wrong length,
+/// time stamps that decrease, a segment outside the points, an unknown label, a
+/// point holding a grasp that is not in `grasps`, a grasp listed twice.
 Plan planFromJson(const nlohmann::json& j, const std::string& file = "");
 
 /// Writes the plan atomically (temporary file + rename).
@@ -100,26 +145,45 @@ void writePlan(const Plan& plan, const std::filesystem::path& file);
 /// @throws InputError for a missing, unreadable, truncated or malformed file.
 Plan readPlan(const std::filesystem::path& file);
 
-/// Time parametrization of a joint-space polyline (docs/formats.md, "Plan"): each
-/// straight segment between consecutive waypoints is run at constant joint speed,
-/// as fast as the slowest joint allows.
+/// Time parametrization of a joint-space polyline (docs/formats.md, "Timing"): the
+/// polyline is cut into runs of collinear segments (the robot stops where the
+/// direction changes: a corner, or a joint that starts or stops); along a run every
+/// joint moves in sync, accelerating and braking within every joint's velocity and
+/// acceleration limit (a trapezoidal speed profile sampled at the points, constant
+/// acceleration between two points).
 struct TimingParams {
-  /// Every segment takes at least this long [s] (also when nothing moves: a grasp
-  /// closing on the object, a pause), so time stamps strictly increase.
+  /// A segment where nothing moves (a pause) takes this long [s], so time stamps
+  /// strictly increase.
   double min_segment_s = 0.01;
-  /// Fraction of the URDF velocity limits used, in (0, 1].
-  double velocity_scale = 1.0;
-  /// Speed used for joints whose URDF gives no velocity limit [rad/s or m/s].
-  double default_velocity = 1.0;
+  /// Fractions of the model's velocity and acceleration limits used, in (0, 1].
+  double velocity_scale = 1.0, acceleration_scale = 1.0;
+  /// Two consecutive segments are collinear (no stop between them) when their
+  /// directions' cosine is at least 1 - this.
+  double collinear_tolerance = 1e-12;
   /// @throws std::logic_error on a non-positive or non-finite value, or a scale above 1.
   void validate() const;
 };
 
-/// Time stamps for `waypoints` (full joint vectors in the model's variable order),
-/// the first at `t0`: segment k takes max(min_segment_s, max_j |dq_j| / (scale * v_j))
-/// with v_j joint j's URDF velocity limit (default_velocity where there is none).
+/// Time stamps and velocities of a joint-space polyline.
+struct Timing {
+  std::vector<double> time;                ///< [s], the first t0
+  std::vector<Eigen::VectorXd> velocity;   ///< per waypoint, in the model's variable order
+};
+
+/// Times `waypoints` (full joint vectors in the model's variable order) from rest at
+/// t0 to rest, with the model's limits (robot::Joint::velocity, acceleration; mimic
+/// joints included). A run of one segment follows the smooth step (a cubic from rest
+/// to rest); a longer run takes at each point the highest speed from which it can
+/// still accelerate from its start and brake to its end.
 /// @throws std::logic_error when a waypoint has the wrong size.
-std::vector<double> timeStamps(const robot::RobotModel& model, const std::vector<Eigen::VectorXd>& waypoints,
-                               const TimingParams& params = {}, double t0 = 0);
+Timing timeTrajectory(const robot::RobotModel& model, const std::vector<Eigen::VectorXd>& waypoints,
+                      const TimingParams& params = {}, double t0 = 0);
+
+/// The effective limits of each variable: the smallest over the joints it drives
+/// (itself and its mimics, divided by |multiplier|) [per second, per second^2].
+struct VariableLimits {
+  std::vector<double> velocity, acceleration;
+};
+VariableLimits variableLimits(const robot::RobotModel& model);
 
 }  // namespace regrip::plan

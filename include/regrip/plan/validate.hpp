@@ -15,6 +15,7 @@
 #include "regrip/collision/certified_motion.hpp"
 #include "regrip/collision/world.hpp"
 #include "regrip/core/configuration.hpp"
+#include "regrip/plan/identity.hpp"
 #include "regrip/plan/plan.hpp"
 #include "regrip/robot/model.hpp"
 
@@ -35,8 +36,9 @@ struct ValidationInputs {
   /// The grasp set's touch tolerance (grasps.yaml `touch`): where a hold begins, every
   /// fingertip is at most max_gap from the object and sinks at most max_depth [m].
   double touch_max_gap = 0.0005, touch_max_depth = 0.0015;
-  PuzzleIdentity puzzle;  ///< of the loaded scene: a plan for another one is refused
-  std::string problem;    ///< the loaded problem's name
+  /// What was loaded (scene, problem, robot file, grasp set): a plan made with
+  /// anything else is refused (checkPlanIdentity; manipulation::validationInputs fills it).
+  PlanIdentityInputs identity;
 };
 
 struct ValidationParams {
@@ -54,7 +56,11 @@ struct ValidationParams {
   /// object's pose is copied, not recomputed.
   double rest_tolerance = 1e-6;
   double limit_tolerance = 1e-9;     ///< on joint limits [rad or m]
-  double velocity_tolerance = 1e-6;  ///< relative: |dq| / dt <= (1 + tol) * v_max
+  /// Relative, on the speed and acceleration limits: v <= (1 + tol) v_max.
+  double velocity_tolerance = 1e-6;
+  /// A velocity at most this is at rest [rad/s or m/s] (the plan's first and last
+  /// points; the component of a velocity across its segment).
+  double rest_velocity = 1e-9;
   /// A holding gripper's opening within this of its grasp's [m].
   double opening_tolerance = 1e-6;
   /// @throws std::logic_error on a non-positive value.
@@ -68,7 +74,7 @@ enum class ViolationKind {
   kSelfCollision,       ///< two robot links (arm against arm, or an arm against the torso)
   kRobotObject,         ///< a robot link hits the object (other than a holding arm's touch links)
   kJointLimit,          ///< a joint outside its limits
-  kVelocity,            ///< the time stamps make a joint faster than its URDF velocity limit
+  kVelocity,            ///< a joint faster than its limit between two points, a velocity across the segment, a plan not starting or ending at rest
   kJointJump,           ///< a joint moves more than max_joint_jump between two points
   kNotAtStart,          ///< before the first grasp, the object is not at the problem's start
   kNotAtGoal,           ///< after the last release, the object is not at the problem's goal
@@ -82,6 +88,7 @@ enum class ViolationKind {
   kTouch,               ///< where a hold begins, a fingertip is off the object or sunk into it
   kGripperMotion,       ///< an arm moves while its gripper closes or opens, or two holders move
   kTime,                ///< time stamps that do not increase
+  kAcceleration,        ///< a joint's acceleration on the motion between two points over its limit
 };
 const char* toString(ViolationKind kind);
 
@@ -98,17 +105,14 @@ struct [[nodiscard]] ValidationReport {
   std::string str() const;
 };
 
-/// @throws InputError (field "puzzle") when the plan is for another scene than `puzzle`.
-void checkPuzzle(const Plan& plan, const PuzzleIdentity& puzzle);
-
 /// Checks the whole plan and reports its earliest violation: the rules at points
 /// (joint limits, who holds, gripper closed, touch, start / goal, held pose) and on
 /// stretches (hand-off, regrasp, object at rest, jump, velocity, time) in point
 /// order, and collisions certified on every stretch before the first rule broken
 /// (docs/formats.md, "Plan validation").
 /// @throws InputError (file "" and the plan's field) when the plan does not fit the
-/// inputs: another scene or problem, another robot or joint names, an unknown arm or
-/// grasp id.
+/// inputs: another scene, problem, robot, placement or grasp set (checkPlanIdentity),
+/// other joint names, an unknown arm or grasp id.
 ValidationReport validatePlan(const Plan& plan, const ValidationInputs& inputs, const ValidationParams& params = {});
 
 }  // namespace regrip::plan

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "regrip/core/configuration.hpp"
+#include "regrip/core/hash.hpp"
 #include "regrip/geometry/mesh.hpp"
 #include "regrip/robot/kinematics.hpp"
 #include "regrip/robot/mesh_collision.hpp"
@@ -46,6 +47,11 @@ struct Joint {
   /// Speed limit from URDF <limit velocity=...> [rad/s] or [m/s]; +inf when the joint
   /// has no <limit> element (a continuous joint may omit it) or is fixed.
   double velocity = std::numeric_limits<double>::infinity();
+  /// Acceleration limit [rad/s^2] or [m/s^2]: a joint_limits.yaml's max_acceleration
+  /// (URDF has none). After load, every moving joint has finite velocity and
+  /// acceleration limits: where no file gives one, LoadOptions' defaults
+  /// (RobotModel::defaultedLimits names those joints; docs/robot.md, "Joint limits").
+  double acceleration = std::numeric_limits<double>::infinity();
   int variable = -1;                              ///< index in the joint vector; -1 when fixed or mimic
   int mimic = -1;                                 ///< variable this joint mimics, or -1
   double mimic_multiplier = 1, mimic_offset = 0;  ///< value = multiplier * q[mimic] + offset
@@ -154,6 +160,13 @@ struct LoadOptions {
   /// Refuse a model whose home configuration is in self-collision (every colliding
   /// pair named in one InputError). `regrip robot setup` turns it off to report them.
   bool check_home = true;
+  /// A MoveIt-style joint_limits.yaml (`joint_limits: {NAME: {has_velocity_limits,
+  /// max_velocity, has_acceleration_limits, max_acceleration}}`): its limits override
+  /// the URDF's (docs/robot.md, "Joint limits"). Empty: none.
+  std::filesystem::path joint_limits_file;
+  /// Limits of a moving joint that neither the URDF nor joint_limits_file gives
+  /// [rad/s or m/s; rad/s^2 or m/s^2].
+  double default_velocity = 1.0, default_acceleration = 2.0;
   /// How <collision><mesh> elements are checked (docs/robot.md, "Mesh collision"): by their
   /// convex hulls (conservative, fast; the default) or by their triangles.
   MeshCollision mesh_collision = MeshCollision::kHull;
@@ -178,6 +191,14 @@ class RobotModel {
   const std::filesystem::path& groupsFile() const { return groups_file_; }
   /// The SRDF it was loaded with (empty when none).
   const std::filesystem::path& srdfFile() const { return srdf_file_; }
+  const std::filesystem::path& jointLimitsFile() const { return joint_limits_file_; }
+  /// The moving joints whose velocity / acceleration limit is LoadOptions' default
+  /// because no file gives one, in joint order (reported at load by the CLI).
+  struct DefaultedLimits {
+    std::vector<std::string> velocity, acceleration;
+    double default_velocity = 0, default_acceleration = 0;
+  };
+  const DefaultedLimits& defaultedLimits() const { return defaulted_; }
   /// Every mesh file the URDF's collision elements name, resolved, in URDF order
   /// (each once): with the URDF and the groups file, all the robot's input files.
   const std::vector<std::filesystem::path>& meshFiles() const { return mesh_files_; }
@@ -212,7 +233,8 @@ class RobotModel {
   friend class ModelBuilder;
 
   std::string name_;
-  std::filesystem::path urdf_file_, groups_file_, srdf_file_;
+  std::filesystem::path urdf_file_, groups_file_, srdf_file_, joint_limits_file_;
+  DefaultedLimits defaulted_;
   std::vector<std::filesystem::path> mesh_files_;
   std::vector<Link> links_;
   std::vector<Joint> joints_;
@@ -229,5 +251,14 @@ class RobotModel {
 /// child link of the chain's last joint and every link below it: palm, fingers),
 /// those with collision geometry, in index order. Empty for an arm without joints.
 std::vector<int> gripperLinks(const RobotModel& model, int arm);
+
+/// The robot's description in `h`: its URDF, every mesh file the URDF names, the
+/// groups file and the SRDF when it was loaded with one (Fnv1a::addFile each, in
+/// that order) -- what the robot is, not where it stands. The zone inputs hash
+/// covers it (grasps::zoneInputsHash); a plan records it (plan::RobotIdentity), so
+/// a plan for another description of the robot is refused.
+void addDescription(Fnv1a& h, const RobotModel& model);
+/// addDescription alone: 16 hex digits.
+std::string descriptionHash(const RobotModel& model);
 
 }  // namespace regrip::robot

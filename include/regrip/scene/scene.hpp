@@ -91,6 +91,12 @@ Scene loadScene(const std::filesystem::path& file);
 ProblemSet loadProblems(const std::filesystem::path& file);
 Puzzle loadPuzzle(const std::filesystem::path& dir);
 
+/// A hash (16 hex digits) of what a problem asks: its start, its goal and its
+/// obstacles (names, shapes, poses), not its name or description. A plan records
+/// it (docs/formats.md, "Plan": `puzzle.problem_hash`), so a plan for a problem
+/// since changed is refused.
+std::string problemHash(const Problem& problem);
+
 /// Throws InputError naming the problems file and the field when the problem's
 /// start or goal is invalid (in collision, outside the workspace).
 void validateProblem(const Puzzle& puzzle, const Problem& problem);

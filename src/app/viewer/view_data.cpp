@@ -300,9 +300,9 @@ std::vector<double> poseArray(const Configuration& X) {
 /// grasp switches (a point where the holders gain an arm, the first grasp included).
 json planJson(const plan::Plan& pl, const std::filesystem::path& file, const grasps::PuzzleRobot& pr) {
   const robot::RobotModel& model = *pr.model;
-  if (pl.robot != model.name())
-    throw InputError(file.string(), "robot",
-                     "the plan is for robot '" + pl.robot + "', the puzzle's robot is '" + model.name() + "'");
+  if (pl.robot.name != model.name())
+    throw InputError(file.string(), "robot.name",
+                     "the plan is for robot '" + pl.robot.name + "', the puzzle's robot is '" + model.name() + "'");
   if (pl.joint_names != plan::jointNames(model))
     throw InputError(file.string(), "joint_names", "are not the joints of robot '" + model.name() + "' in its order");
   if (pl.points.empty()) throw InputError(file.string(), "points", "the plan has no points");
@@ -374,7 +374,7 @@ json planJson(const plan::Plan& pl, const std::filesystem::path& file, const gra
   const auto& sm = pl.summary;
   return {{"source", file.string()},
           {"problem", pl.problem},
-          {"robot", pl.robot},
+          {"robot", pl.robot.name},
           {"point_count", pl.points.size()},
           {"duration", sixDecimals(pl.points.back().time_from_start)},
           {"times", times},

@@ -2,7 +2,7 @@
 // The data of the viewer page, format regrip-view/1 (docs/viewer.md): the scene's
 // meshes (the collision checker's own), the problem's start and goal, the roadmap
 // from a store, an object path from `regrip plan object --json` or a whole plan
-// (regrip-plan/1, with every robot link's pose by FK at each point), as one JSON
+// (regrip-plan/2, with every robot link's pose by FK at each point), as one JSON
 // object the page reads.
 #include <filesystem>
 #include <nlohmann/json.hpp>
