@@ -31,8 +31,31 @@ arm_planning::RobotMotionCheck certifiedMotion(const grasps::GraspChecker& check
   return [&checker, X, holding, params](const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b) {
     arm_planning::JointMotionCheck out;
     out.steps = 1;
+    // First the states every 0.02 rad, in bisection order, by the boolean check: most
+    // motions an OMPL planner proposes that collide are refused there at a fraction of
+    // a certificate's price (as CollisionWorld::isMotionValid does for the object).
+    {
+      const int n = arm_planning::jointSteps(q_a, q_b, 0.02);
+      robot::Workspace ws(checker.model());
+      std::vector<std::pair<int, int>> queue{{1, n - 1}};
+      for (std::size_t h = 0; h < queue.size(); ++h) {
+        const auto [lo, hi] = queue[h];
+        if (lo > hi) continue;
+        const int mid = (lo + hi) / 2;
+        ws.q = q_a + (q_b - q_a) * (double(mid) / n);
+        robot::updateKinematics(checker.model(), checker.robotPose(), ws);
+        ++out.checks;
+        if (!checker.collision().check(ws, &X, holding).free) {
+          out.first_invalid = double(mid) / n;
+          out.last_valid = 0;
+          return out;
+        }
+        queue.push_back({lo, mid - 1});
+        queue.push_back({mid + 1, hi});
+      }
+    }
     const auto c = checker.collision().certifyMotion(q_a, q_b, checker.robotPose(), &X, holding, params);
-    out.checks = int(std::min<std::uint64_t>(c.result.states, 1u << 30));
+    out.checks += int(std::min<std::uint64_t>(c.result.states, 1u << 30));
     if (!c.free()) {
       out.first_invalid = c.result.s;
       out.last_valid = 0;

@@ -45,7 +45,7 @@ inline arm_planning::ArmMotionParams extractionArmParams() {
 
 struct ExtractionParams {
   arm_planning::ArmMotionParams arm = extractionArmParams();  ///< transit and park motions
-  plan::TimingParams timing;                                  ///< time stamps from the URDF velocity limits
+  plan::TimingParams timing;                                  ///< timing with the joints' velocity and acceleration limits
   /// Points are inserted so no joint moves more than this between two plan points
   /// [rad]: well below the validator's jump bound (plan::ValidationParams).
   double max_joint_step = 0.05;
