@@ -13,6 +13,8 @@ void ExtractionParams::validate() const {
   timing.validate();
   if (!(max_joint_step > 0) || !std::isfinite(max_joint_step))
     throw InputError("", "max_joint_step", "must be a positive number");
+  if (!(tool_line_tolerance >= 0) || !std::isfinite(tool_line_tolerance))
+    throw InputError("", "tool_line_tolerance", "must be 0 or a positive number");
 }
 
 namespace {
@@ -63,6 +65,38 @@ arm_planning::RobotMotionCheck certifiedMotion(const grasps::GraspChecker& check
     return out;
   };
 }
+/// The points of a tool line (joint vectors of one arm, IK-tracked at small steps)
+/// that are kept when the line is written as straight joint segments: each dropped
+/// point lies within `tol` (every joint) of the straight segment between the kept
+/// points around it, at its share of the segment's length. Fewer points are fewer
+/// corners where the timed robot must stop (docs/formats.md, "Timing"); what lies
+/// between them is certified like any motion.
+std::vector<std::size_t> thinLine(const std::vector<robot::ArmVector>& w, double tol, double max_span) {
+  std::vector<std::size_t> keep{0};
+  if (w.size() < 2) return keep;
+  std::size_t a = 0;
+  while (a + 1 < w.size()) {
+    std::size_t b = a + 1;
+    for (std::size_t c = a + 2; c < w.size(); ++c) {
+      if ((w[c] - w[a]).cwiseAbs().maxCoeff() > max_span) break;  // points at least every max_span
+      double total = 0;
+      for (std::size_t k = a; k < c; ++k) total += (w[k + 1] - w[k]).norm();
+      bool ok = total > 0;
+      double along = 0;
+      for (std::size_t k = a + 1; k < c && ok; ++k) {
+        along += (w[k] - w[k - 1]).norm();
+        const robot::ArmVector on = w[a] + (w[c] - w[a]) * (along / total);
+        ok = (w[k] - on).cwiseAbs().maxCoeff() <= tol;
+      }
+      if (!ok) break;
+      b = c;
+    }
+    keep.push_back(b);
+    a = b;
+  }
+  return keep;
+}
+
 using Holders = std::vector<Holder>;
 
 /// Accumulates plan points (full joint vector, object pose, holders) and segments.
@@ -90,6 +124,15 @@ class PlanBuilder {
   void moveTo(const Eigen::VectorXd& q, const Holders& holders) {
     const auto dense = arm_planning::densifyJointPath({q_.back(), q}, max_step_);
     for (std::size_t i = 1; i < dense.size(); ++i) push(dense[i], X_.back(), holders);
+  }
+  /// Drops the points after `first` and the segments that end after it (a stretch
+  /// written again another way).
+  void truncate(int first) {
+    q_.resize(first + 1);
+    X_.resize(first + 1);
+    holders_.resize(first + 1);
+    point_hold_.resize(first + 1);
+    std::erase_if(segments_, [first](const plan::Segment& s) { return s.last > first; });
   }
   /// A segment from the point `first` to the last point so far (none if empty).
   void segment(SegmentLabel label, int arm, int first) {
@@ -207,6 +250,30 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
                                        certifiedMotion(checker, X, holding, params.certify));
   };
 
+  // A tool line written as straight joint segments through its thinned points
+  // (thinLine), certified; where the thinned line is not certified free, the line
+  // through all of its points instead. Returns what the written line hits ("" free).
+  auto writeLine = [&](const std::vector<robot::ArmVector>& line, int arm, const Holders& holders,
+                       SegmentLabel label) {
+    const int first = b.last();
+    std::string hit;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      const bool thin = attempt == 0 && params.tool_line_tolerance > 0;
+      std::vector<std::size_t> keep;
+      if (thin) {
+        keep = thinLine(line, params.tool_line_tolerance, params.max_joint_step);
+      } else {
+        for (std::size_t k = 0; k < line.size(); ++k) keep.push_back(k);
+      }
+      for (std::size_t k = 1; k < keep.size(); ++k) b.moveTo(withArm(b.q(), arm, line[keep[k]]), holders);
+      b.segment(label, arm, first);
+      hit = certified(first, -1);
+      if (hit.empty() || !thin) return hit;
+      b.truncate(first);
+    }
+    return hit;
+  };
+
   // Holding, as the validator reads it (docs/formats.md, "Plan validation"): an arm
   // holds from the point its gripper has closed to the grasp's opening until the
   // point before it starts to open; the closing and opening themselves are motions
@@ -243,12 +310,12 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
     if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "transit not certified: " + hit);
 
     // Approach: straight to the grasp pose, the gripper open.
-    first = b.last();
-    for (std::size_t k = 1; k + 1 < approach.waypoints.size(); ++k)
-      b.moveTo(withArm(b.q(), h.arm, approach.waypoints[k]), before);
-    b.moveTo(withArm(b.q(), h.arm, h.q_from), before);
-    b.segment(SegmentLabel::kApproach, h.arm, first);
-    if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "approach not certified: " + hit);
+    {
+      std::vector<robot::ArmVector> line(approach.waypoints.begin(), approach.waypoints.end() - 1);
+      line.push_back(h.q_from);  // the line ends exactly at the searched joints
+      if (const auto hit = writeLine(line, h.arm, before, SegmentLabel::kApproach); !hit.empty())
+        return fail(int(i), "approach not certified: " + hit);
+    }
 
     // Close on the object (with the previous holder: a hand-off, both hold once closed).
     first = b.last();
@@ -270,11 +337,8 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
       const auto retreat = grasps::followToolLine(checker, gws, prev, ph.grasp, X, armOf(b.q(), prev),
                                                   grasps::ToolLine::kRetreat, rng, afterCtx);
       if (!retreat.acceptable()) return fail(int(i), "retreat line of the releasing arm blocked");
-      first = b.last();
-      for (std::size_t k = 1; k < retreat.waypoints.size(); ++k)
-        b.moveTo(withArm(b.q(), prev, retreat.waypoints[k]), after);
-      b.segment(SegmentLabel::kRetreat, prev, first);
-      if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "retreat not certified: " + hit);
+      if (const auto hit = writeLine(retreat.waypoints, prev, after, SegmentLabel::kRetreat); !hit.empty())
+        return fail(int(i), "retreat not certified: " + hit);
       // The search followed this hold with the other arm at home. Where the released
       // arm stands now is checked against every state of the transfer; if it is in
       // the way, it parks at home.
@@ -294,11 +358,27 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
     }
 
     // Transfer: the holder carries the object along the path with the searched joints.
+    // Thinned as the tool lines are (the object at each point kept where the search
+    // put it; between points it rides on the certified joint segment), or through
+    // every point when the thinned carry is not certified free.
     first = b.last();
-    for (std::size_t k = 1; k < h.track.s.size(); ++k)
-      b.push(withArm(b.q(), h.arm, h.track.q[k]), model.at(h.track.s[k]), after);
-    b.segment(SegmentLabel::kTransfer, h.arm, first);
-    if (const auto hit = certified(first, -1); !hit.empty()) return fail(int(i), "transfer not certified: " + hit);
+    std::string transfer_hit;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      const bool thin = attempt == 0 && params.tool_line_tolerance > 0;
+      std::vector<std::size_t> keep;
+      if (thin) {
+        keep = thinLine(h.track.q, params.tool_line_tolerance, params.max_joint_step);
+      } else {
+        for (std::size_t k = 0; k < h.track.s.size(); ++k) keep.push_back(k);
+      }
+      for (std::size_t k = 1; k < keep.size(); ++k)
+        b.push(withArm(b.q(), h.arm, h.track.q[keep[k]]), model.at(h.track.s[keep[k]]), after);
+      b.segment(SegmentLabel::kTransfer, h.arm, first);
+      transfer_hit = certified(first, -1);
+      if (transfer_hit.empty() || !thin) break;
+      b.truncate(first);
+    }
+    if (!transfer_hit.empty()) return fail(int(i), "transfer not certified: " + transfer_hit);
   }
 
   // At the goal: the last holder opens, retreats along its retreat line, and parks.
@@ -328,11 +408,8 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
       b.segment(SegmentLabel::kPark, h.arm, first);
       if (const auto hit = certified(first, -1); !hit.empty()) return fail(last_hold, "park not certified: " + hit);
     } else {
-      first = b.last();
-      for (std::size_t k = 1; k < retreat.waypoints.size(); ++k)
-        b.moveTo(withArm(b.q(), h.arm, retreat.waypoints[k]), {});
-      b.segment(SegmentLabel::kRetreat, h.arm, first);
-      if (const auto hit = certified(first, -1); !hit.empty()) return fail(last_hold, "retreat not certified: " + hit);
+      if (const auto hit = writeLine(retreat.waypoints, h.arm, {}, SegmentLabel::kRetreat); !hit.empty())
+        return fail(last_hold, "retreat not certified: " + hit);
       const auto park = plan(h.arm, robot.arm(h.arm).home, X, robot::HoldingArms::none());
       if (park.solved()) {
         first = b.last();

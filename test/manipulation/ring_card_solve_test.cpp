@@ -172,6 +172,25 @@ TEST_F(RingCardRobotSolve, APlanCorruptedEveryTimeIsNeverReportedSolved) {
   EXPECT_NE(r.outcome.reason.find("validation"), std::string::npos) << r.outcome.reason;
 }
 
+TEST_F(RingCardRobotSolve, ThinnedLinesGiveFewerStopsAndAShorterPlanThatStillValidates) {
+  // The same query with tool lines and the carry written through every point
+  // (tolerance 0) and thinned (the default): the same grasps, fewer points, so
+  // fewer stops and a shorter plan in time, and both plans pass the validator.
+  SolveParams every;
+  every.extraction.tool_line_tolerance = 0;
+  const auto full = solveProblem("change", every);
+  const auto thin = solveProblem("change");
+  ASSERT_TRUE(full.solved()) << full.outcome.reason;
+  ASSERT_TRUE(thin.solved()) << thin.outcome.reason;
+  EXPECT_EQ(thin.switches, full.switches);
+  EXPECT_LT(thin.plan.points.size(), full.plan.points.size() / 2);
+  EXPECT_LT(thin.plan.points.back().time_from_start, full.plan.points.back().time_from_start);
+  for (const auto* r : {&full, &thin}) {
+    const auto v = validate(r->plan, "change");
+    EXPECT_TRUE(v.valid) << v.str();
+  }
+}
+
 TEST_F(RingCardRobotSolve, MAllAndMEightBothSolveChange) {
   SolveParams all;
   all.loop.search.m = 0;

@@ -49,6 +49,13 @@ struct ExtractionParams {
   /// Points are inserted so no joint moves more than this between two plan points
   /// [rad]: well below the validator's jump bound (plan::ValidationParams).
   double max_joint_step = 0.05;
+  /// Approach and retreat lines (IK-tracked every few mm) are written through fewer
+  /// points: a point is dropped when it lies within this of the straight joint segment
+  /// through its neighbours kept [rad, every joint]. The robot stops at every point
+  /// where the joint path bends (docs/formats.md, "Timing"), so fewer points are a
+  /// faster plan; the segments are certified, and a line whose thinned version is not
+  /// is written through all its points. 0: every point.
+  double tool_line_tolerance = 2e-4;
   /// Every motion written is certified free (collision/certified_motion.hpp): the
   /// arm planner's motions, the tool lines, the gripper motions, the transfer.
   collision::CertifyParams certify;
