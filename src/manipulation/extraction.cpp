@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "regrip/arm_planning/joint_motion.hpp"
 #include "regrip/core/error.hpp"
@@ -250,28 +251,34 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
                                        certifiedMotion(checker, X, holding, params.certify));
   };
 
-  // A tool line written as straight joint segments through its thinned points
-  // (thinLine), certified; where the thinned line is not certified free, the line
-  // through all of its points instead. Returns what the written line hits ("" free).
-  auto writeLine = [&](const std::vector<robot::ArmVector>& line, int arm, const Holders& holders,
-                       SegmentLabel label) {
+  // A line of arm joints (an IK-tracked tool line, a carry) written through its
+  // thinned points (thinLine) by `write(k)`, which appends line point k, and
+  // certified; where the thinned line is not certified free, through all of its
+  // points instead. Returns what the written line hits ("" when free).
+  auto writeThinned = [&](const std::vector<robot::ArmVector>& line, int arm, SegmentLabel label,
+                          const std::function<void(std::size_t)>& write) {
     const int first = b.last();
+    const bool may_thin = params.tool_line_tolerance > 0;
     std::string hit;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      const bool thin = attempt == 0 && params.tool_line_tolerance > 0;
+    for (const bool thin : {may_thin, false}) {
       std::vector<std::size_t> keep;
       if (thin) {
         keep = thinLine(line, params.tool_line_tolerance, params.max_joint_step);
       } else {
         for (std::size_t k = 0; k < line.size(); ++k) keep.push_back(k);
       }
-      for (std::size_t k = 1; k < keep.size(); ++k) b.moveTo(withArm(b.q(), arm, line[keep[k]]), holders);
+      for (std::size_t k = 1; k < keep.size(); ++k) write(keep[k]);
       b.segment(label, arm, first);
       hit = certified(first, -1);
-      if (hit.empty() || !thin) return hit;
+      if (hit.empty() || !thin) break;
       b.truncate(first);
     }
     return hit;
+  };
+  // A tool line: straight joint moves between its points, the object where it is.
+  auto writeLine = [&](const std::vector<robot::ArmVector>& line, int arm, const Holders& holders,
+                       SegmentLabel label) {
+    return writeThinned(line, arm, label, [&](std::size_t k) { b.moveTo(withArm(b.q(), arm, line[k]), holders); });
   };
 
   // Holding, as the validator reads it (docs/formats.md, "Plan validation"): an arm
@@ -358,26 +365,11 @@ Extraction extractPlan(const GraspLayerModel& model, const std::vector<Hold>& ho
     }
 
     // Transfer: the holder carries the object along the path with the searched joints.
-    // Thinned as the tool lines are (the object at each point kept where the search
-    // put it; between points it rides on the certified joint segment), or through
-    // every point when the thinned carry is not certified free.
-    first = b.last();
-    std::string transfer_hit;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      const bool thin = attempt == 0 && params.tool_line_tolerance > 0;
-      std::vector<std::size_t> keep;
-      if (thin) {
-        keep = thinLine(h.track.q, params.tool_line_tolerance, params.max_joint_step);
-      } else {
-        for (std::size_t k = 0; k < h.track.s.size(); ++k) keep.push_back(k);
-      }
-      for (std::size_t k = 1; k < keep.size(); ++k)
-        b.push(withArm(b.q(), h.arm, h.track.q[keep[k]]), model.at(h.track.s[keep[k]]), after);
-      b.segment(SegmentLabel::kTransfer, h.arm, first);
-      transfer_hit = certified(first, -1);
-      if (transfer_hit.empty() || !thin) break;
-      b.truncate(first);
-    }
+    // Thinned as the tool lines are: the object at each point kept where the search
+    // put it; between points it rides on the certified joint segment.
+    const std::string transfer_hit = writeThinned(h.track.q, h.arm, SegmentLabel::kTransfer, [&](std::size_t k) {
+      b.push(withArm(b.q(), h.arm, h.track.q[k]), model.at(h.track.s[k]), after);
+    });
     if (!transfer_hit.empty()) return fail(int(i), "transfer not certified: " + transfer_hit);
   }
 

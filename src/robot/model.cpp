@@ -229,6 +229,21 @@ class ModelBuilder {
     return j;
   }
 
+  // A map from joint names of this URDF (a groups file's held_joints, a
+  // joint_limits.yaml's joint_limits): `f(entry, joint index)` for each, an unknown
+  // name an error naming its field.
+  template <typename F>
+  void forEachNamedJoint(const Reader& map, F&& f) const {
+    map.expectMap();
+    for (auto it = map.node().begin(); it != map.node().end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      const Reader r = map[name];
+      const int j = m_->jointIndex(name);
+      if (j < 0) r.fail("no joint '" + name + "' in " + file_);
+      f(r, j);
+    }
+  }
+
   // A MoveIt-style joint_limits.yaml: per joint, has_velocity_limits / max_velocity
   // and has_acceleration_limits / max_acceleration override the URDF's. Position
   // limits stay the URDF's (has_position_limits is accepted and ignored).
@@ -236,13 +251,7 @@ class ModelBuilder {
     m_->joint_limits_file_ = file;
     const Reader top = Reader::loadFile(file.string());
     top.onlyKeys({"joint_limits", "default_velocity_scaling_factor", "default_acceleration_scaling_factor"});
-    const Reader all = top["joint_limits"];
-    all.expectMap();
-    for (auto it = all.node().begin(); it != all.node().end(); ++it) {
-      const std::string name = it->first.as<std::string>();
-      const Reader r = all[name];
-      const int j = m_->jointIndex(name);
-      if (j < 0) r.fail("no joint '" + name + "' in " + file_);
+    forEachNamedJoint(top["joint_limits"], [&](const Reader& r, int j) {
       Joint& J = m_->joints_[j];
       r.onlyKeys({"has_velocity_limits", "max_velocity", "has_acceleration_limits", "max_acceleration",
                   "has_position_limits", "min_position", "max_position", "has_effort_limits", "max_effort"});
@@ -254,7 +263,7 @@ class ModelBuilder {
       };
       limit("has_velocity_limits", "max_velocity", J.velocity);
       limit("has_acceleration_limits", "max_acceleration", J.acceleration);
-    }
+    });
   }
 
   // Every moving joint ends with finite limits: the defaults where no file gave one.
@@ -283,21 +292,16 @@ class ModelBuilder {
   // (FK, collision, plans) and an arm may start above them. A mimic of a held joint
   // is held at the value it follows.
   void holdJoints(const Reader& held) {
-    held.expectMap();
-    for (auto it = held.node().begin(); it != held.node().end(); ++it) {
-      const std::string name = it->first.as<std::string>();
-      const Reader r = held[name];
-      const int j = m_->jointIndex(name);
-      if (j < 0) r.fail("no joint '" + name + "' in " + file_);
+    forEachNamedJoint(held, [&](const Reader& r, int j) {
       const Joint& J = m_->joints_[j];
-      if (J.type == JointType::kFixed) r.fail("joint '" + name + "' is fixed already");
-      if (mimic_names_.count(std::size_t(j))) r.fail("joint '" + name + "' is a mimic joint: hold its leader");
+      if (J.type == JointType::kFixed) r.fail("joint '" + J.name + "' is fixed already");
+      if (mimic_names_.count(std::size_t(j))) r.fail("joint '" + J.name + "' is a mimic joint: hold its leader");
       const double v = r.number();
       if (v < J.lower || v > J.upper)
         r.fail("value " + std::to_string(v) + " is outside the limits [" + std::to_string(J.lower) + ", " +
                std::to_string(J.upper) + "]");
       hold(j, v);
-    }
+    });
     for (const auto& [ji, leader] : mimic_names_) {
       const int li = m_->jointIndex(leader);
       if (li >= 0 && m_->joints_[li].held) {
