@@ -1,5 +1,6 @@
 #include "regrip/plan/validate.hpp"
 
+#include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
@@ -211,12 +212,18 @@ class PlanPath : public collision::CertifiablePath {
   void bounds(int k) const {
     if (k == bounds_k_) return;
     bounds_k_ = k;
+    // From the stretch's first state (displacementFrom: levers measured there).
     const Eigen::VectorXd dq = (point(k + 1).positions - point(k).positions).cwiseAbs();
+    start_.q = point(k).positions;
+    robot::updateKinematics(model_, X_WR_, start_);
     for (std::size_t l = 0; l < delta_.size(); ++l)
-      if (model_.links()[l].hasCollision()) delta_[l] = bounds_.displacement(int(l), dq);
+      if (model_.links()[l].hasCollision()) delta_[l] = bounds_.displacementFrom(start_, int(l), dq);
     const Stretch& st = stretches_[k];
     if (st.carrier >= 0) {
-      delta_object_ = bounds_.displacement(model_.arm(st.carrier).tip_link, dq, st.X_TO.p.norm() + object_reach_);
+      const int tip = model_.arm(st.carrier).tip_link;
+      const Frame X_WO = start_.X_WL[tip] * Frame(st.X_TO);
+      delta_object_ = bounds_.displacementFrom(start_, tip, dq, X_WO.p + X_WO.R * object_.center_B, object_.radius,
+                                               st.X_TO.p.norm() + object_reach_);
     } else {
       const Configuration &a = point(k).object, &b = point(k + 1).object;
       delta_object_ = (b.p - a.p).norm() + object_reach_ * angleBetween(a, b);
@@ -243,6 +250,7 @@ class PlanPath : public collision::CertifiablePath {
   bool first_only_;  // one stretch from point 0 to itself: that state alone
   robot::LinkMotionBounds bounds_;
   robot::Workspace ws_;
+  mutable robot::Workspace start_{model_};  // kinematics at the first state of the bounded stretch
   std::vector<Pair> pairs_;
   double object_reach_ = 0;
   Frame X_WO_;
@@ -468,10 +476,27 @@ class Validator {
   }
 
   // Where arm h.arm begins to hold: every fingertip (touch link) within max_gap of
-  // the object, none sunk deeper than max_depth (FCL's contact depth).
+  // the object, none sunk deeper than max_depth. How deep a fingertip sank is how far
+  // it must move the way it moves as the gripper opens to be clear of the object
+  // (bisection to 1 um on FCL's overlap test): a translation that frees it, so never
+  // less than its true penetration depth, and the measure the grasp set's touch
+  // check uses (docs/robot.md, "The touch check"). FCL's contact depths between two
+  // meshes are per triangle pair and read up to 0.7 mm deeper on the ring.
   bool touchRule(int i, const ArmHold& h) {
     const Frame X_WO(plan_.points[i].object);
-    for (int l : model_.arm(h.arm).touch_links) {
+    const robot::Arm& arm = model_.arm(h.arm);
+    // The fingertips a little more open: their opening directions.
+    Eigen::VectorXd q_open = ws_.q;
+    if (arm.gripper_variable >= 0) {
+      const robot::Joint& G = model_.variableJoint(arm.gripper_variable);
+      const double step = 0.001 * arm.joint_per_opening;
+      q_open[arm.gripper_variable] = ws_.q[arm.gripper_variable] + step <= G.upper ? ws_.q[arm.gripper_variable] + step
+                                                                                   : ws_.q[arm.gripper_variable];
+    }
+    robot::Workspace open(model_);
+    open.q = q_open;
+    robot::updateKinematics(model_, in_.X_WR, open);
+    for (int l : arm.touch_links) {
       const robot::Link& L = model_.links()[l];
       if (!L.hasCollision()) continue;
       double gap = std::numeric_limits<double>::infinity(), depth = 0;
@@ -480,8 +505,8 @@ class Validator {
             collision::proximity(*g.fcl, (ws_.X_WL[l] * Frame(g.X_LG)).configuration(), *object_.geom,
                                  X_WO.configuration());
         gap = std::min(gap, pr.distance);
-        depth = std::max(depth, pr.depth);
       }
+      if (gap <= 0) depth = freeingTranslation(L, ws_.X_WL[l], open.X_WL[l].p - ws_.X_WL[l].p, X_WO);
       if (gap > in_.touch_max_gap)
         return fail(ViolationKind::kTouch, i, plan_.points[i].time_from_start,
                     "arm " + h.hold.arm + " begins to hold with grasp " + h.hold.grasp + ", but fingertip " + L.name +
@@ -496,6 +521,32 @@ class Validator {
                     {L.name, object_.name});
     }
     return false;
+  }
+
+  // How far link L (at X_WL) must move along `u` (normalised here) to stop
+  // overlapping the object at X_WO; +inf when u is zero or 1 m does not free it.
+  double freeingTranslation(const robot::Link& L, const Frame& X_WL, const Eigen::Vector3d& u, const Frame& X_WO) const {
+    if (!(u.norm() > 1e-9)) return std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d dir = u.normalized();
+    const fcl::Transform3d T_O = toFcl(X_WO);
+    auto hits = [&](double s) {
+      Frame X = X_WL;
+      X.p += s * dir;
+      for (const auto& g : L.collision) {
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        fcl::collide(g.fcl.get(), toFcl(X * Frame(g.X_LG)), object_.geom, T_O, request, result);
+        if (result.isCollision()) return true;
+      }
+      return false;
+    };
+    double lo = 0, hi = 0.001;
+    while (hits(hi)) {
+      if (hi >= 1.0) return std::numeric_limits<double>::infinity();
+      lo = hi, hi *= 2;
+    }
+    for (int k = 0; k < 30 && hi - lo > 1e-6; ++k) (hits(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    return hi;
   }
 
   // A point's velocities; zeros (at rest) when the plan gives none.

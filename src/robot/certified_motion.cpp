@@ -169,14 +169,19 @@ class RobotPathSystem : public collision::CertifiablePath {
   void bounds(int k) const {
     if (k == bounds_segment_) return;
     bounds_segment_ = k;
+    // From the segment's first state (motion_bounds.hpp, displacementFrom).
     const Eigen::VectorXd dq = (path_.q[k + 1] - path_.q[k]).cwiseAbs();
-    for (int l : c_.collision_links_) delta_[l] = c_.bounds_.displacement(l, dq);
+    start_.q = path_.q[k];
+    updateKinematics(model_, X_WR_, start_);
+    for (int l : c_.collision_links_) delta_[l] = c_.bounds_.displacementFrom(start_, l, dq);
     delta_object_ = 0;
     if (!has_object_) return;
     const int carrier = path_.carrier[k];
     if (carrier >= 0) {
-      delta_object_ =
-          c_.bounds_.displacement(model_.arm(carrier).tip_link, dq, path_.X_TO[k].p.norm() + object_reach_);
+      const int tip = model_.arm(carrier).tip_link;
+      const Frame X_WO = start_.X_WL[tip] * Frame(path_.X_TO[k]);
+      delta_object_ = c_.bounds_.displacementFrom(start_, tip, dq, X_WO.p + X_WO.R * c_.object_->center,
+                                                  c_.object_->radius, path_.X_TO[k].p.norm() + object_reach_);
     } else {
       const Configuration &a = path_.object[k], &b = path_.object[k + 1];
       delta_object_ = (b.p - a.p).norm() + object_reach_ * rotationAngle(a.q.inverse() * b.q);
@@ -206,6 +211,7 @@ class RobotPathSystem : public collision::CertifiablePath {
   Eigen::Vector3d object_center_W_ = Eigen::Vector3d::Zero();
   mutable int bounds_segment_ = -1;
   mutable std::vector<double> delta_;
+  mutable Workspace start_{model_};  // kinematics at the first state of the bounded segment
   mutable double delta_object_ = 0;
 };
 

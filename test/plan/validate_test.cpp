@@ -421,6 +421,29 @@ TEST(ValidatePlan, FingersClosedThroughTheObjectDoNotHold) {
   EXPECT_NE(r.what.find("sinks"), std::string::npos) << r.str();
 }
 
+TEST(ValidatePlan, HowDeepAFingerSankIsTheTranslationThatFreesIt) {
+  // Closed to 2.6 cm on the 3 cm box, each finger is 2 mm into its face: it must
+  // open by 2 mm to be clear, and that is the depth reported (to the bisection's 1 um).
+  const Plan p = buildHandoffPlan({.left_close = 0.026});
+  ValidationInputs in = Setup::get().in;
+  in.grasp_openings["side"] = 0.026;
+  const ValidationReport r = validatePlan(p, in);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, ViolationKind::kTouch) << r.str();
+  const auto at = r.what.find("sinks ");
+  ASSERT_NE(at, std::string::npos) << r.str();
+  EXPECT_NEAR(std::stod(r.what.substr(at + 6)), 2.0, 0.01) << r.str();
+}
+
+TEST(ValidatePlan, AFingerSunkWithinTheToleranceHolds) {
+  // Closed to 2.8 cm: 1 mm into each face, within the set's 1.5 mm.
+  const Plan p = buildHandoffPlan({.left_close = 0.028});
+  ValidationInputs in = Setup::get().in;
+  in.grasp_openings["side"] = 0.028;
+  const ValidationReport r = validatePlan(p, in);
+  EXPECT_TRUE(r.valid) << r.str();
+}
+
 TEST(ValidatePlan, AGripperMovingWhileItsArmHoldsIsCaught) {
   // Mid-carry the left fingers open by 1 mm and close again, the plan still holding.
   Plan p = validPlan();

@@ -62,6 +62,20 @@ TEST(LinkMotionBounds, MatchesTheHandComputedBoundsOfATwoJointChain) {
   EXPECT_NEAR(bounds.displacement(link2, dq), 1.25 * 0.2 + 0.1, 1e-6);
   // A body held by link2 whose points are up to 0.3 m from link2's origin.
   EXPECT_NEAR(bounds.displacement(link2, dq, 0.3), 1.5 * 0.2 + 0.1, 1e-6);
+
+  // From the state q = (0, 0): link2's sphere (radius 0.05) is centred 1 m from
+  // j1's axis, and j2 can carry it 0.1 m farther over the motion: lever 1.15 instead
+  // of the 1.25 that holds anywhere in j2's stroke.
+  Workspace start(*model);
+  start.q = Eigen::VectorXd::Zero(2);
+  updateKinematics(*model, Configuration(), start);
+  EXPECT_NEAR(bounds.displacementFrom(start, link2, dq), 0.1 + 1.15 * 0.2, 1e-6);
+  // A body held by link2 whose points lie within 0.02 m of a centre on j1's axis
+  // (reach 1.02 from link2's origin): lever 0.02 + 0.1.
+  EXPECT_NEAR(bounds.displacementFrom(start, link2, dq, Eigen::Vector3d::Zero(), 0.02, 1.02), 0.1 + 0.12 * 0.2, 1e-6);
+  // Never above the configuration-independent bound: a centre far off the axis.
+  EXPECT_NEAR(bounds.displacementFrom(start, link2, dq, Eigen::Vector3d(5, 0, 0), 0.02, 1.02),
+              bounds.displacement(link2, dq, 1.02), 1e-9);
 }
 
 TEST(LinkMotionBounds, NoPointOfThePr2ModelMovesFartherThanItsBound) {
@@ -71,6 +85,7 @@ TEST(LinkMotionBounds, NoPointOfThePr2ModelMovesFartherThanItsBound) {
   Rng rng(11);
   const int steps = 64;
   double tightest = 0;  // the largest observed / bound ratio: the bound is not vacuous
+  double tightest_from = 0, sum_from = 0, sum_fixed = 0;
   for (int trial = 0; trial < 40; ++trial) {
     Eigen::VectorXd qa = model->defaultVariables(), qb = qa;
     for (int v = 0; v < model->variableCount(); ++v) {
@@ -95,14 +110,24 @@ TEST(LinkMotionBounds, NoPointOfThePr2ModelMovesFartherThanItsBound) {
             moved[l] = std::max(moved[l], (b - a).norm());
           }
     }
+    ws.q = qa;
+    updateKinematics(*model, Configuration(), ws);
     for (std::size_t l = 0; l < model->links().size(); ++l) {
       if (!model->links()[l].hasCollision()) continue;
       const double bound = bounds.displacement(int(l), dq);
       EXPECT_LE(moved[l], bound * (1 + 1e-9) + 1e-12) << model->links()[l].name << " trial " << trial;
       if (bound > 0) tightest = std::max(tightest, moved[l] / bound);
+      // From the start state: still a bound, never a looser one.
+      const double from = bounds.displacementFrom(ws, int(l), dq);
+      EXPECT_LE(moved[l], from * (1 + 1e-9) + 1e-12) << model->links()[l].name << " trial " << trial << " (from start)";
+      EXPECT_LE(from, bound * (1 + 1e-12) + 1e-15) << model->links()[l].name;
+      if (from > 0) tightest_from = std::max(tightest_from, moved[l] / from);
+      sum_from += from, sum_fixed += bound;
     }
   }
   EXPECT_GT(tightest, 0.3);
+  EXPECT_GE(tightest_from, tightest);
+  EXPECT_LT(sum_from, 0.9 * sum_fixed);  // it does tighten on the PR2's arms
 }
 
 }  // namespace

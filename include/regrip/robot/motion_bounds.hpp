@@ -15,10 +15,20 @@
 // the strokes of the prismatic joints between them, since rotations keep lengths --
 // and e_L is how far L's geometry reaches from its frame origin. A body rigidly
 // attached to L (the object a gripper holds) uses its own reach instead of e_L.
+//
+// From a known start state the bound tightens (displacementFrom): at the start, a
+// point of a body within radius r of its sphere centre c is at most
+// dist(c, axis_J) + r from J's axis, and over the motion that distance grows only by
+// what the joints below J move the body relative to J -- their configuration-
+// independent bound above. So J's lever is
+//     min(rho_J(L) + e_L,  dist(c, axis_J) + r + sum_{K below J} bound_K),
+// which for an arm holding a ring in front of it is a fraction of the first: the
+// upper-arm and forearm rolls turn about axes that pass near the ring.
 #include <Eigen/Core>
 #include <vector>
 
 #include "regrip/robot/model.hpp"
+#include "regrip/robot/workspace.hpp"
 
 namespace regrip::robot {
 
@@ -37,8 +47,29 @@ class LinkMotionBounds {
   /// The same for a body rigidly attached to L whose points are at most `reach` [m]
   /// from L's frame origin.
   double displacement(int link, const Eigen::VectorXd& dq_abs, double reach) const;
+  /// The bound from the motion's start state `start` (updateKinematics at q_a) for a
+  /// body rigidly attached to `link` whose points lie within `radius` of `center_W`
+  /// (world, at the start): never above displacement(link, dq_abs, reach) for the
+  /// same body, and it holds over every part of the motion scaled by its fraction.
+  double displacementFrom(const Workspace& start, int link, const Eigen::VectorXd& dq_abs,
+                          const Eigen::Vector3d& center_W, double radius, double reach) const;
+  /// The same for L's own collision geometry (its bounding sphere).
+  double displacementFrom(const Workspace& start, int link, const Eigen::VectorXd& dq_abs) const;
 
  private:
+  // The moving joints above a link, nearest first.
+  struct ChainJoint {
+    int child;        // the joint's child link: its frame is the joint frame
+    int variable;     // the variable driving it
+    double m;         // |mimic multiplier|, 1 otherwise
+    double rho;       // rho_J(L)
+    bool prismatic;
+    Eigen::Vector3d axis;  // in the joint frame
+  };
+  std::vector<std::vector<ChainJoint>> chain_;
+  std::vector<Eigen::Vector3d> sphere_center_;
+  std::vector<double> sphere_radius_;
+
   int variables_ = 0;
   // Per link, per variable: sum of |m| * rho over the revolute joints above it (plus
   // |m| for prismatic ones), and sum of |m| over the revolute joints; the bound is
