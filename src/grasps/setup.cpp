@@ -92,7 +92,7 @@ namespace {
 RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vector<fs::path>& package_path) {
   top.onlyKeys(
       {"format", "robot", "urdf", "groups", "srdf", "joint_limits", "joint_limits_file", "package_path", "mesh_collision",
-       "base_pose"});
+       "grasps", "base_pose"});
   const std::string f = top["format"].string();
   if (f != kRobotFormat)
     top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
@@ -111,6 +111,9 @@ RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vect
               : top.has("urdf") ? rf.urdf.parent_path() / "groups.yaml"
                                 : robot_dir / "groups.yaml";
   if (top.has("srdf")) rf.options.srdf = resolveRobotFileField(top["srdf"], dir, roots);
+  // The grasp set this robot's gripper uses on the puzzle's object (docs/robot.md,
+  // "robot.yaml"); default: the puzzle's grasps.yaml.
+  if (top.has("grasps")) rf.grasps = resolveRobotFileField(top["grasps"], dir, roots);
   // MoveIt's joint_limits.yaml (docs/robot.md, "Joint limits"): named, or found beside
   // the groups file as MoveIt's config packages keep it.
   if (top.has("joint_limits_file"))
@@ -124,7 +127,7 @@ RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vect
   }
   if (top.has("mesh_collision")) {  // docs/robot.md, "Mesh collision"
     const auto mode = robot::parseMeshCollision(top["mesh_collision"].string());
-    if (!mode) top["mesh_collision"].fail("must be 'hull' or 'mesh'");
+    if (!mode) top["mesh_collision"].fail("must be 'auto', 'hull' or 'mesh'");
     rf.options.mesh_collision = *mode;
   }
   return rf;
@@ -142,14 +145,17 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const fs::path& robot_f
   const Reader top = Reader::loadFile(pr.file.string());
   const RobotFiles rf = robotFilesOf(top, pr.file, package_path);
   const std::string& name = rf.robot;
-  if (!puzzle.scene.robot.empty() && puzzle.scene.robot != name)
+  // scene.yaml's robot is the puzzle's default, the one its own robot.yaml must name;
+  // a robot file given with --robot may bring any robot (docs/robot.md, "Placements").
+  if (robot_file.empty() && !puzzle.scene.robot.empty() && puzzle.scene.robot != name)
     top["robot"].fail("names robot '" + name + "' but " + puzzle.scene.file.string() + " is for robot '" +
                       puzzle.scene.robot + "'");
   pr.model = robot::RobotModel::load(rf.urdf, rf.groups, rf.options);
   if (pr.model->name() != name)
     top["robot"].fail("names robot '" + name + "' but " + rf.urdf.string() + " is robot '" + pr.model->name() + "'");
   pr.X_WR = top["base_pose"].pose();
-  if (grasps == PuzzleGrasps::kLoad) useGraspSet(pr, puzzle, puzzle.dir / "grasps.yaml");
+  pr.default_grasps = rf.grasps.empty() ? puzzle.dir / "grasps.yaml" : rf.grasps;
+  if (grasps == PuzzleGrasps::kLoad) useGraspSet(pr, puzzle, pr.default_grasps);
   return pr;
 }
 

@@ -41,7 +41,8 @@ std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle, const std::f
 std::filesystem::path defaultStorePath(const scene::Puzzle& puzzle, const grasps::PuzzleRobot& robot) {
   std::filesystem::path file = defaultStorePath(puzzle, robot.file);
   std::error_code ec;
-  if (std::filesystem::equivalent(robot.grasps.file, puzzle.dir / "grasps.yaml", ec)) return file;
+  // The robot file's own grasp set keeps the robot file's store; another (--grasps) gets its own.
+  if (std::filesystem::equivalent(robot.grasps.file, robot.default_grasps, ec)) return file;
   file.replace_filename(file.stem().string() + "-zones-" + grasps::zoneInputsHash(robot) + ".db");
   return file;
 }

@@ -50,6 +50,18 @@ double fclDistance(const fcl::CollisionGeometry<double>* a, const Frame& X_a, co
   return result.min_distance;
 }
 
+// FCL's distance of a robot collision primitive to a geometry, exact unless at least
+// `enough`: a primitive checked as triangles is first measured by its hull (its `bound`,
+// never farther than the triangles it contains).
+double primitiveDistance(const robot::CollisionPrimitive& a, const Frame& X_a, const fcl::CollisionGeometry<double>* b,
+                         const Frame& X_b, double enough, const fcl::CollisionGeometry<double>* b_bound = nullptr) {
+  if (a.bound || b_bound) {
+    const double d = fclDistance(a.bound ? a.bound.get() : a.fcl.get(), X_a, b_bound ? b_bound : b, X_b);
+    if (d >= enough) return d;
+  }
+  return fclDistance(a.fcl.get(), X_a, b, X_b);
+}
+
 // A body of the environment (or the object), with a bounding sphere in its own frame
 // so most link-body pairs never reach FCL's narrow phase.
 struct Body {
@@ -175,8 +187,8 @@ class PlanPath : public collision::CertifiablePath {
         double d = std::numeric_limits<double>::infinity();
         for (const auto& ga : La.collision)
           for (const auto& gb : Lb.collision)
-            d = std::min(d, fclDistance(ga.fcl.get(), ws_.X_WL[pr.a] * Frame(ga.X_LG), gb.fcl.get(),
-                                        ws_.X_WL[pr.b] * Frame(gb.X_LG)));
+            d = std::min(d, primitiveDistance(ga, ws_.X_WL[pr.a] * Frame(ga.X_LG), gb.fcl.get(),
+                                              ws_.X_WL[pr.b] * Frame(gb.X_LG), enough, gb.bound.get()));
         return d;
       }
       case Kind::kLinkObject:
@@ -235,7 +247,8 @@ class PlanPath : public collision::CertifiablePath {
     const double lb = (ws_.sphere_W[link] - c_W).norm() - L.sphere_radius - radius;
     if (lb >= enough) return lb;
     double d = std::numeric_limits<double>::infinity();
-    for (const auto& g : L.collision) d = std::min(d, fclDistance(g.fcl.get(), ws_.X_WL[link] * Frame(g.X_LG), geom, X_WB));
+    for (const auto& g : L.collision)
+      d = std::min(d, primitiveDistance(g, ws_.X_WL[link] * Frame(g.X_LG), geom, X_WB, enough));
     return d;
   }
 

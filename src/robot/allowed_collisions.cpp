@@ -4,6 +4,8 @@
 // "Allowed collisions").
 #include "regrip/robot/allowed_collisions.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -137,8 +139,24 @@ std::vector<AllowedCollision> deriveAllowedCollisions(const RobotModel& model, c
   }
 
   // 4. Never: not one collision in never_samples random configurations. An
-  // optimisation that sampling cannot prove (docs/robot.md).
+  // optimisation that sampling cannot prove (docs/robot.md). Unlike MoveIt, never for
+  // a pair of links that two different arms move, nor for a pair with a touch link:
+  // uniform samples of both arms seldom bring the hands together, and a hand-off does
+  // exactly that (the left fingers against the right ones, a forearm against the
+  // other gripper) -- and a finger is what touches the held object.
   if (params.never_samples > 0) {
+    std::vector<int> arm_of(n, -1);
+    std::vector<char> touch(n, 0);
+    for (int a = 0; a < int(model.arms().size()); ++a) {
+      for (int l : model.arm(a).moved_links) arm_of[l] = a;
+      for (int l : model.arm(a).touch_links) touch[l] = 1;
+    }
+    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                    [&](const std::pair<int, int>& c) {
+                                      const int a = arm_of[c.first], b = arm_of[c.second];
+                                      return touch[c.first] || touch[c.second] || (a >= 0 && b >= 0 && a != b);
+                                    }),
+                     candidates.end());
     std::vector<char> seen(candidates.size(), 0);
     for (int s = 0; s < params.never_samples; ++s) {
       randomVariables(model, rng, ws.q);

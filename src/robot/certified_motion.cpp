@@ -116,8 +116,8 @@ class RobotPathSystem : public collision::CertifiablePath {
         double d = kInf;
         for (const auto& ga : La.collision)
           for (const auto& gb : Lb.collision)
-            d = std::min(d, fclDistance(ga.fcl.get(), ws_.X_WL[pr.a] * Frame(ga.X_LG), gb.fcl.get(),
-                                        ws_.X_WL[pr.b] * Frame(gb.X_LG)));
+            d = std::min(d, detail::primitivesDistance(ga, ws_.X_WL[pr.a] * Frame(ga.X_LG), gb,
+                                                       ws_.X_WL[pr.b] * Frame(gb.X_LG), enough));
         return d;
       }
       case Kind::kEnvironment: {
@@ -194,7 +194,8 @@ class RobotPathSystem : public collision::CertifiablePath {
     const double lb = (ws_.sphere_W[link] - c_W).norm() - L.sphere_radius - radius;
     if (lb >= enough) return lb;
     double d = kInf;
-    for (const auto& g : L.collision) d = std::min(d, fclDistance(g.fcl.get(), ws_.X_WL[link] * Frame(g.X_LG), geom, X_WB));
+    for (const auto& g : L.collision)
+      d = std::min(d, detail::primitiveDistance(g, ws_.X_WL[link] * Frame(g.X_LG), geom, X_WB, enough));
     return d;
   }
 

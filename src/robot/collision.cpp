@@ -7,7 +7,6 @@
 
 namespace regrip::robot {
 
-using detail::fclCollide;
 
 namespace {
 
@@ -37,7 +36,7 @@ bool linksCollide(const RobotModel& model, const Workspace& ws, int a, int b) {
   for (const auto& pa : model.links()[a].collision) {
     const Frame X_a = ws.X_WL[a] * Frame(pa.X_LG);
     for (const auto& pb : model.links()[b].collision)
-      if (fclCollide(pa.fcl.get(), X_a, pb.fcl.get(), ws.X_WL[b] * Frame(pb.X_LG))) return true;
+      if (detail::primitivesCollide(pa, X_a, pb, ws.X_WL[b] * Frame(pb.X_LG))) return true;
   }
   return false;
 }
@@ -75,7 +74,7 @@ bool RobotCollisionChecker::linkHits(const Workspace& ws, int link, const Body& 
   const double r = L.sphere_radius + body.radius;
   if ((ws.sphere_W[link] - c_W).squaredNorm() > r * r) return false;
   for (const auto& p : L.collision)
-    if (fclCollide(p.fcl.get(), ws.X_WL[link] * Frame(p.X_LG), body.geom, X_WB)) return true;
+    if (detail::primitiveHits(p, ws.X_WL[link] * Frame(p.X_LG), body.geom, X_WB)) return true;
   return false;
 }
 

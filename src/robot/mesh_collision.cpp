@@ -41,24 +41,29 @@ std::shared_ptr<const fcl::Convexd> convexOf(const geometry::Mesh& hull) {
 
 }  // namespace
 
-const char* toString(MeshCollision mode) { return mode == MeshCollision::kHull ? "hull" : "mesh"; }
+const char* toString(MeshCollision mode) {
+  return mode == MeshCollision::kAuto ? "auto" : mode == MeshCollision::kHull ? "hull" : "mesh";
+}
 
 std::optional<MeshCollision> parseMeshCollision(const std::string& name) {
+  if (name == "auto") return MeshCollision::kAuto;
   if (name == "hull") return MeshCollision::kHull;
   if (name == "mesh") return MeshCollision::kMesh;
   return std::nullopt;
 }
 
-MeshCollisionGeometry meshCollisionGeometry(const geometry::Mesh& mesh, MeshCollision mode) {
+MeshCollisionGeometry meshCollisionGeometry(const geometry::Mesh& mesh, MeshCollision mode, double max_deviation) {
   MeshCollisionGeometry g;
-  if (mode == MeshCollision::kHull) {
-    auto h = geometry::convexHull(mesh.vertices);
-    if (h.ok()) {
-      g.hull_deviation = hullDeviation(mesh, h.hull);
+  auto h = geometry::convexHull(mesh.vertices);
+  if (h.ok()) {
+    if (mode != MeshCollision::kMesh) g.hull_deviation = hullDeviation(mesh, h.hull);
+    if (mode == MeshCollision::kHull || (mode == MeshCollision::kAuto && g.hull_deviation <= max_deviation)) {
       g.hull = std::make_shared<const geometry::Mesh>(std::move(h.hull));
       g.fcl = convexOf(*g.hull);
       return g;
     }
+    g.bound = convexOf(h.hull);
+  } else if (mode != MeshCollision::kMesh) {
     g.note = "no hull (" + h.message + "): checked as its triangles";
   }
   g.fcl = bvhOf(mesh);
@@ -95,12 +100,16 @@ double hullDeviation(const geometry::Mesh& mesh, const geometry::Mesh& hull) {
 
 MeshCollisionSummary summarizeMeshCollision(const RobotModel& model) {
   MeshCollisionSummary s;
+  s.mode = model.meshCollision();
   for (const auto& link : model.links())
     for (const auto& p : link.collision) {
       if (p.kind != CollisionPrimitive::Kind::kMesh) continue;
       ++s.meshes;
       s.triangles += p.mesh->triangleCount();
-      if (!p.hull) continue;
+      if (!p.hull) {
+        if (p.hull_deviation > 0) s.as_triangles.push_back({link.name, p.hull_deviation});
+        continue;
+      }
       ++s.hulls;
       s.hull_vertices += p.hull->vertices.size();
       if (s.max_deviation_link.empty() || p.hull_deviation > s.max_deviation) {
@@ -114,15 +123,27 @@ MeshCollisionSummary summarizeMeshCollision(const RobotModel& model) {
 std::string MeshCollisionSummary::str() const {
   if (meshes == 0) return "";
   char line[512];
-  std::snprintf(line, sizeof line, "mesh collision: %d meshes (%zu triangles), %d as hulls (%zu vertices)", meshes,
-                triangles, hulls, hull_vertices);
+  std::snprintf(line, sizeof line, "mesh collision (%s): %d meshes (%zu triangles), %d as hulls (%zu vertices)",
+                toString(mode), meshes, triangles, hulls, hull_vertices);
   std::string out = line;
   if (hulls > 0) {
     std::snprintf(line, sizeof line, ", largest hull deviation %.2f mm (link %s)", max_deviation * 1e3,
                   max_deviation_link.c_str());
     out += line;
   }
-  if (hulls < meshes) out += hulls == 0 ? ", as triangles (mesh_collision: mesh)" : ", the others as triangles";
+  if (!as_triangles.empty()) {
+    auto worst = as_triangles;
+    std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    std::snprintf(line, sizeof line, "; %zu as triangles, their hulls off by more than %.0f mm:", worst.size(),
+                  kAutoHullDeviation * 1e3);
+    out += line;
+    for (std::size_t k = 0; k < worst.size(); ++k) {
+      std::snprintf(line, sizeof line, "%s %s %.1f mm", k ? "," : "", worst[k].first.c_str(), worst[k].second * 1e3);
+      out += line;
+    }
+  } else if (hulls < meshes) {
+    out += hulls == 0 ? ", as triangles (mesh_collision: mesh)" : ", the others as triangles";
+  }
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -64,6 +65,7 @@ class ModelBuilder {
   ModelBuilder(const fs::path& urdf, const LoadOptions& options) : file_(urdf.string()), options_(options) {
     m_.reset(new RobotModel());
     m_->urdf_file_ = urdf;
+    m_->mesh_collision_ = options.mesh_collision;
   }
 
   std::shared_ptr<const RobotModel> build(const fs::path& groups) {
@@ -92,6 +94,7 @@ class ModelBuilder {
     defaultLimits();
     assignVariables();
     readArms(top ? &*top : nullptr);
+    reportOnlyPlannedDefaults();
     if (top && top->has("allowed_collisions")) readExplicitAllowed((*top)["allowed_collisions"]);
     buildAllowedCollisions();
     if (options_.check_home) checkHome();
@@ -108,6 +111,12 @@ class ModelBuilder {
     if (!in) fail("", "file not found or unreadable");
     std::stringstream ss;
     ss << in.rdbuf();
+    // A xacro file is a macro template, not a URDF: urdfdom would fail on its first
+    // ${...} or macro call with a message that does not say so (docs/robot.md, "URDF support").
+    if (std::filesystem::path(file_).extension() == ".xacro" || usesXacro(ss.str()))
+      fail("robot", "is a xacro file, not a URDF: expand it first with ROS's xacro, `xacro " + file_ + " > " +
+                        std::filesystem::path(file_).stem().replace_extension(".urdf").string() +
+                        "` (its arguments as name:=value), and name the .urdf");
     CapturingHandler handler;
     console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
     console_bridge::useOutputHandler(&handler);
@@ -125,6 +134,25 @@ class ModelBuilder {
     // one pass over joints in index order is forward kinematics.
     addLink(model->getRoot());
     for (std::size_t j = 0; j < m_->joints_.size(); ++j) m_->joint_order_.push_back(int(j));
+  }
+
+  // Whether the XML still holds xacro: an element <xacro:...> or a ${...} / $(...)
+  // substitution in an attribute. A declared xmlns:xacro alone is not enough: files
+  // expanded by xacro keep it (the PR2's does).
+  static bool usesXacro(const std::string& text) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(text.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return false;
+    std::function<bool(const tinyxml2::XMLElement*)> walk = [&](const tinyxml2::XMLElement* e) {
+      if (std::string(e->Name()).rfind("xacro:", 0) == 0) return true;
+      for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
+        const std::string v = a->Value();
+        if (v.find("${") != std::string::npos || v.find("$(") != std::string::npos) return true;
+      }
+      for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (walk(c)) return true;
+      return false;
+    };
+    return walk(doc.RootElement());
   }
 
   // urdfdom fills an absent soft_lower_limit / soft_upper_limit with 0, which would
@@ -287,6 +315,25 @@ class ModelBuilder {
     }
   }
 
+  // The defaulted limits worth a word are those of joints a plan moves: the arms'
+  // chains and grippers, and the joints that mimic them. A caster or a head keeps its
+  // default silently: no plan moves it.
+  void reportOnlyPlannedDefaults() {
+    std::vector<char> moves(m_->variableCount(), 0);
+    for (const Arm& a : m_->arms_) {
+      for (int v : a.variables) moves[v] = 1;
+      if (a.gripper_variable >= 0) moves[a.gripper_variable] = 1;
+    }
+    auto planned = [&](const std::string& name) {
+      const Joint& J = m_->joints_[m_->jointIndex(name)];
+      const int v = J.variable >= 0 ? J.variable : J.mimic;
+      return v >= 0 && moves[v];
+    };
+    for (auto* list : {&m_->defaulted_.velocity, &m_->defaulted_.acceleration})
+      list->erase(std::remove_if(list->begin(), list->end(), [&](const std::string& n) { return !planned(n); }),
+                  list->end());
+  }
+
   // Held joints (groups file `held_joints: {joint: value}`) become fixed joints
   // with their motion folded into X_PJ, so they are at their value for everything
   // (FK, collision, plans) and an arm may start above them. A mimic of a held joint
@@ -427,6 +474,7 @@ class ModelBuilder {
         p.fcl = std::move(g.fcl);
         p.hull = std::move(g.hull);
         p.hull_deviation = g.hull_deviation;
+        p.bound = std::move(g.bound);
         break;
       }
     }
@@ -672,6 +720,23 @@ class ModelBuilder {
     }
   }
 
+  // Why `home` is outside the chain's limits: every joint out of them, with its value
+  // and its limits (which may be the soft ones, docs/robot.md "Joint limits"); empty
+  // when within.
+  static std::string outsideLimits(const Arm& arm) {
+    std::string why;
+    const double tol = 1e-9;
+    for (int i = 0; i < arm.chain.dof(); ++i) {
+      const double v = arm.home[i], lo = arm.chain.lower()[i], hi = arm.chain.upper()[i];
+      if (v >= lo - tol && v <= hi + tol) continue;
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%s%s = %.6g is outside its limits [%.6g, %.6g]", why.empty() ? "" : "; ",
+                    arm.chain.joint(i).name.c_str(), v, lo, hi);
+      why += buf;
+    }
+    return why.empty() ? why : why + " (joint_limits: soft takes the URDF's safety_controller limits)";
+  }
+
   // The groups file's `home`, else the SRDF's group_state "home" of the arm's
   // group, else mid-range.
   void readHome(const Reader* r, const std::string& srdf_group, Arm& arm) const {
@@ -680,7 +745,7 @@ class ModelBuilder {
       if (int(h.size()) != arm.chain.dof())
         h.fail("expected " + std::to_string(arm.chain.dof()) + " joint values (the chain's joints, base to tip)");
       for (int i = 0; i < arm.chain.dof(); ++i) arm.home[i] = h[std::size_t(i)].number();
-      if (!arm.chain.withinLimits(arm.home)) h.fail("outside the joint limits");
+      if (!arm.chain.withinLimits(arm.home)) h.fail(outsideLimits(arm));
       return;
     }
     arm.home = arm.chain.middle();
@@ -694,7 +759,7 @@ class ModelBuilder {
         if (it == gs.joints.end()) failSrdf(field, "no value for chain joint '" + jn + "'");
         arm.home[i] = it->second;
       }
-      if (!arm.chain.withinLimits(arm.home)) failSrdf(field, "outside the joint limits");
+      if (!arm.chain.withinLimits(arm.home)) failSrdf(field, outsideLimits(arm));
     }
   }
 

@@ -68,3 +68,49 @@ TEST_F(PackageRobotFile, LoadsOnlyWithTheWorkspaceOnTheGivenPackagePath) {
 
 }  // namespace
 }  // namespace regrip::grasps
+
+namespace regrip::grasps {
+namespace {
+
+// A puzzle is not tied to one robot (docs/robot.md, "Placements"): the bundled puzzle
+// names pr2_arms, yet robot_pr2.yaml brings the real PR2 with its own grasp set.
+TEST(AnotherRobot, LoadsOnThePuzzleWithItsOwnGraspSet) {
+  const scene::Puzzle puzzle = scene::loadPuzzle(test::repoData() / "puzzles" / "ring_card");
+  ASSERT_EQ(puzzle.scene.robot, "pr2_arms");
+  const fs::path file = test::repoData() / "puzzles" / "ring_card" / "robot_pr2.yaml";
+  const PuzzleRobot pr = loadPuzzleRobot(puzzle, file);
+  EXPECT_EQ(pr.model->name(), "pr2");
+  EXPECT_EQ(pr.grasps.file.filename(), "grasps_pr2.yaml");
+  EXPECT_EQ(pr.default_grasps.filename(), "grasps_pr2.yaml");
+  // Its side grasps sit 0.4 mm nearer the ring's centre than grasps.yaml's (49.6 mm).
+  const GraspSet shared = loadGraspSet(puzzle.dir / "grasps.yaml");
+  for (std::size_t i = 0; i < shared.grasps.size(); ++i) {
+    const double r = pr.grasps.grasps[i].grasp_pose.p.head<2>().norm(), r0 = shared.grasps[i].grasp_pose.p.head<2>().norm();
+    EXPECT_NEAR(r - r0, shared.grasps[i].id.rfind("side", 0) == 0 ? -0.0004 : 0.0, 2e-6) << shared.grasps[i].id;
+  }
+}
+
+// The puzzle's own robot.yaml must still name scene.yaml's robot.
+TEST(AnotherRobot, ThePuzzlesOwnRobotFileMustNameTheScenesRobot) {
+  const fs::path dir = fs::temp_directory_path() / ("regrip_other_robot_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path src = test::repoData() / "puzzles" / "ring_card";
+  for (const char* f : {"scene.yaml", "problems.yaml", "grasps.yaml", "grasps_pr2.yaml"}) fs::copy_file(src / f, dir / f);
+  std::string text = readText(src / "robot_pr2.yaml");
+  text = std::regex_replace(text, std::regex(R"(\.\./\.\./robots)"), (test::repoData() / "robots").string());
+  std::ofstream(dir / "robot.yaml") << text;
+  const scene::Puzzle puzzle = scene::loadPuzzle(dir);
+  try {
+    (void)loadPuzzleRobot(puzzle);
+    ADD_FAILURE() << "the puzzle's robot.yaml names pr2, its scene pr2_arms";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "robot");
+    EXPECT_NE(e.message().find("pr2_arms"), std::string::npos) << e.message();
+  }
+  // Given as --robot, the same file loads.
+  EXPECT_EQ(loadPuzzleRobot(puzzle, dir / "robot.yaml").model->name(), "pr2");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace regrip::grasps

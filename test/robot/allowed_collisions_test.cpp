@@ -136,6 +136,33 @@ TEST(AllowedCollisions, NeverPairsAreThoseOutOfReachOfEachOther) {
   EXPECT_EQ(byName(*m, deriveAllowedCollisions(*m, p)), list);
 }
 
+TEST(AllowedCollisions, NeverSparesThePairsAHandOffBringsTogether) {
+  // On the PR2 model, 1,000 uniform samples of both arms never bring the two
+  // grippers together, yet every hand-off does: no "Never" pair may join links the
+  // two arms move, nor include a fingertip. Pairs within one arm or with the body
+  // still get "Never" (the head against the forearms, for one).
+  const auto m = RobotModel::load(test::pr2Urdf(), test::pr2Groups());
+  AclParams p;
+  p.never_samples = 1000;
+  std::vector<int> arm_of(m->links().size(), -1);
+  std::vector<char> touch(m->links().size(), 0);
+  for (int a = 0; a < int(m->arms().size()); ++a) {
+    for (int l : m->arm(a).moved_links) arm_of[l] = a;
+    for (int l : m->arm(a).touch_links) touch[l] = 1;
+  }
+  int never = 0;
+  for (const auto& c : deriveAllowedCollisions(*m, p)) {
+    if (c.reason != "Never") continue;
+    ++never;
+    const std::string pair = m->links()[c.a].name + " / " + m->links()[c.b].name;
+    EXPECT_FALSE(arm_of[c.a] >= 0 && arm_of[c.b] >= 0 && arm_of[c.a] != arm_of[c.b]) << pair;
+    EXPECT_FALSE(touch[c.a] || touch[c.b]) << pair;
+  }
+  EXPECT_GT(never, 10);
+  const auto list = byName(*m, deriveAllowedCollisions(*m, p));
+  EXPECT_EQ(list.count({"l_gripper_l_finger_link", "r_gripper_l_finger_link"}), 0u);
+}
+
 TEST(AllowedCollisions, TooFewNeverSamplesAreRefused) {
   const auto m = RobotModel::load(torsoDir() / "torso_arms.urdf", torsoDir() / "groups.yaml");
   AclParams p;

@@ -83,7 +83,23 @@ TEST(MeshCollision, FlatMeshKeepsItsTriangles) {
   EXPECT_TRUE(collides(g, {0.5, 0.5, 0.0005}, 0.001));
 }
 
+TEST(MeshCollision, AutoKeepsTheTrianglesWhereTheHullStandsTooFarOff) {
+  // The U's hull is 30 mm off it, over the 2 mm bound: its triangles are checked, so the
+  // ball in the gap is clear, as on the mesh; the sphere's hull is the sphere: used.
+  const auto u = meshCollisionGeometry(uShape(), MeshCollision::kAuto);
+  EXPECT_EQ(u.hull, nullptr);
+  EXPECT_NEAR(u.hull_deviation, 0.03, 1e-9);
+  EXPECT_FALSE(collides(u, {0, 0, 0.07}, 0.01));
+  EXPECT_TRUE(collides(u, {0.025, 0, 0.07}, 0.01));
+  const auto ball = meshCollisionGeometry(geometry::tessellatedSphere(0.05), MeshCollision::kAuto);
+  EXPECT_NE(ball.hull, nullptr);
+  // The bound is the caller's: at 5 cm the U's hull is used.
+  EXPECT_NE(meshCollisionGeometry(uShape(), MeshCollision::kAuto, 0.05).hull, nullptr);
+}
+
 TEST(MeshCollision, ModeNames) {
+  EXPECT_EQ(parseMeshCollision("auto"), MeshCollision::kAuto);
+  EXPECT_STREQ(toString(MeshCollision::kAuto), "auto");
   EXPECT_EQ(parseMeshCollision("hull"), MeshCollision::kHull);
   EXPECT_EQ(parseMeshCollision("mesh"), MeshCollision::kMesh);
   EXPECT_EQ(parseMeshCollision("bvh"), std::nullopt);

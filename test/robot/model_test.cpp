@@ -128,6 +128,20 @@ TEST(Model, MalformedInputNamesTheFileAndTheField) {
   EXPECT_NE(std::string(e.what()).find("groups_unknown_link.yaml"), std::string::npos);
   e = expectInputError([&] { (void)RobotModel::load(test::testArmUrdf(), bad / "groups_unknown_key.yaml"); });
   EXPECT_EQ(e.field(), "arms[0].tip_lnk");
+  // A xacro template is refused with the command that expands it.
+  e = expectInputError([&] { (void)RobotModel::load(bad / "two_arms.urdf.xacro"); });
+  EXPECT_EQ(e.field(), "robot");
+  EXPECT_NE(e.message().find("xacro " + (bad / "two_arms.urdf.xacro").string() + " > two_arms.urdf"), std::string::npos)
+      << e.message();
+  e = expectInputError([&] { (void)RobotModel::load(bad / "two_arms_unexpanded.urdf"); });
+  EXPECT_NE(e.message().find("xacro"), std::string::npos) << e.message();
+  // An expanded URDF that still declares xmlns:xacro, as the real PR2's does, loads.
+  EXPECT_NO_THROW((void)RobotModel::load(test::repoData() / "robots" / "pr2" / "pr2_description" / "urdf" / "robot.xml",
+                                         {}, [] {
+                                           LoadOptions o;
+                                           o.check_home = false;
+                                           return o;
+                                         }()));
 }
 
 TEST(Model, AJointLimitsFileOverridesTheUrdfAndTheRestGetNamedDefaults) {

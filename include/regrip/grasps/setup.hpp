@@ -19,6 +19,9 @@ struct PuzzleRobot {
   std::shared_ptr<const robot::RobotModel> model;
   Configuration X_WR;  ///< the robot's root link in the world (the fixed object's frame)
   GraspSet grasps;
+  /// The grasp set the robot file names (`grasps:`), else <puzzle dir>/grasps.yaml: what
+  /// `grasps` is unless --grasps replaced it.
+  std::filesystem::path default_grasps;
   TouchReport touch;  ///< the touch check of `grasps` against the scene's movable object (it passed)
 };
 
@@ -28,8 +31,10 @@ struct PuzzleRobot {
 enum class PuzzleGrasps { kLoad, kSkip };
 
 /// Reads the robot file (empty: <puzzle dir>/robot.yaml, the puzzle's own
-/// placement), the robot it names and <puzzle dir>/grasps.yaml, and checks them
-/// against each other and against the scene (robot name, object). Paths in the
+/// placement), the robot it names and its grasp set (the file's `grasps:`, else
+/// <puzzle dir>/grasps.yaml), and checks them against each other and against the
+/// scene (the object; the robot's name only for the puzzle's own robot.yaml, which
+/// must name scene.yaml's robot: another robot file may bring another robot). Paths in the
 /// robot file are relative to its own directory or package:// URIs; without
 /// `urdf:` the robot is found by name on robotSearchPath. The grasp set must pass the
 /// touch check (grasps/touch.hpp) against the scene's movable object. Another robot file places the
@@ -49,6 +54,7 @@ PuzzleRobot loadPuzzleRobot(const scene::Puzzle& puzzle, const std::filesystem::
 struct RobotFiles {
   std::string robot;
   std::filesystem::path urdf, groups;
+  std::filesystem::path grasps;  ///< `grasps:`, the robot's own grasp set; empty: the puzzle's grasps.yaml
   robot::LoadOptions options;
 };
 /// @throws InputError naming the file and the field.

@@ -50,7 +50,7 @@ struct Joint {
   /// Acceleration limit [rad/s^2] or [m/s^2]: a joint_limits.yaml's max_acceleration
   /// (URDF has none). After load, every moving joint has finite velocity and
   /// acceleration limits: where no file gives one, LoadOptions' defaults
-  /// (RobotModel::defaultedLimits names those joints; docs/robot.md, "Joint limits").
+  /// (RobotModel::defaultedLimits names those a plan moves; docs/robot.md, "Joint limits").
   double acceleration = std::numeric_limits<double>::infinity();
   int variable = -1;                              ///< index in the joint vector; -1 when fixed or mimic
   int mimic = -1;                                 ///< variable this joint mimics, or -1
@@ -76,6 +76,9 @@ struct CollisionPrimitive {
   /// How far the hull's surface may stand off the mesh [m] (mesh_collision.hpp,
   /// hullDeviation): collisions up to this far from the mesh may be reported. 0 without a hull.
   double hull_deviation = 0;
+  /// A solid containing `fcl`, tested first where it is cheaper (the hull of a mesh checked
+  /// as triangles, MeshCollisionGeometry::bound), else null.
+  std::shared_ptr<const fcl::CollisionGeometry<double>> bound;
 };
 
 struct Link {
@@ -167,9 +170,10 @@ struct LoadOptions {
   /// Limits of a moving joint that neither the URDF nor joint_limits_file gives
   /// [rad/s or m/s; rad/s^2 or m/s^2].
   double default_velocity = 1.0, default_acceleration = 2.0;
-  /// How <collision><mesh> elements are checked (docs/robot.md, "Mesh collision"): by their
-  /// convex hulls (conservative, fast; the default) or by their triangles.
-  MeshCollision mesh_collision = MeshCollision::kHull;
+  /// How <collision><mesh> elements are checked (docs/robot.md, "Mesh collision"): per mesh,
+  /// its convex hull where that stays within kAutoHullDeviation of it, else its triangles
+  /// (the default); or every mesh by its hull, or by its triangles.
+  MeshCollision mesh_collision = MeshCollision::kAuto;
 };
 
 class RobotModel {
@@ -202,6 +206,8 @@ class RobotModel {
   /// Every mesh file the URDF's collision elements name, resolved, in URDF order
   /// (each once): with the URDF and the groups file, all the robot's input files.
   const std::vector<std::filesystem::path>& meshFiles() const { return mesh_files_; }
+  /// The LoadOptions::mesh_collision it was loaded with.
+  MeshCollision meshCollision() const { return mesh_collision_; }
   const std::vector<Link>& links() const { return links_; }
   const std::vector<Joint>& joints() const { return joints_; }
   /// Joints in an order where every parent link comes before its children.
@@ -236,6 +242,7 @@ class RobotModel {
   std::filesystem::path urdf_file_, groups_file_, srdf_file_, joint_limits_file_;
   DefaultedLimits defaulted_;
   std::vector<std::filesystem::path> mesh_files_;
+  MeshCollision mesh_collision_ = MeshCollision::kAuto;
   std::vector<Link> links_;
   std::vector<Joint> joints_;
   std::vector<int> joint_order_;

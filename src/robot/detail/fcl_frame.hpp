@@ -6,6 +6,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "regrip/robot/kinematics.hpp"
+#include "regrip/robot/model.hpp"
 
 namespace regrip::robot::detail {
 
@@ -33,6 +34,46 @@ inline double fclDistance(const fcl::CollisionGeometry<double>* a, const Frame& 
   fcl::DistanceResultd result;
   fcl::distance(a, toFcl(X_a), b, toFcl(X_b), request, result);
   return result.min_distance;
+}
+
+/// Do two collision primitives overlap? Where one is checked as triangles and has a
+/// bound (CollisionPrimitive::bound, its hull), the bounds are tested first: clear
+/// bounds mean clear primitives, so the answer is the triangles' own.
+inline bool primitivesCollide(const CollisionPrimitive& a, const Frame& X_a, const CollisionPrimitive& b,
+                              const Frame& X_b) {
+  if ((a.bound || b.bound) && !fclCollide(a.bound ? a.bound.get() : a.fcl.get(), X_a,
+                                          b.bound ? b.bound.get() : b.fcl.get(), X_b))
+    return false;
+  return fclCollide(a.fcl.get(), X_a, b.fcl.get(), X_b);
+}
+
+/// The same against a body's geometry (the scene's, the object's).
+inline bool primitiveHits(const CollisionPrimitive& a, const Frame& X_a, const fcl::CollisionGeometry<double>* body,
+                          const Frame& X_b) {
+  if (a.bound && !fclCollide(a.bound.get(), X_a, body, X_b)) return false;
+  return fclCollide(a.fcl.get(), X_a, body, X_b);
+}
+
+/// A lower bound of two primitives' distance that is exact unless it is at least
+/// `enough`: the bounds' distance when that is enough (a hull is never farther than what
+/// it contains), else FCL's distance of the primitives themselves.
+inline double primitivesDistance(const CollisionPrimitive& a, const Frame& X_a, const CollisionPrimitive& b,
+                                 const Frame& X_b, double enough) {
+  if (a.bound || b.bound) {
+    const double d = fclDistance(a.bound ? a.bound.get() : a.fcl.get(), X_a, b.bound ? b.bound.get() : b.fcl.get(), X_b);
+    if (d >= enough) return d;
+  }
+  return fclDistance(a.fcl.get(), X_a, b.fcl.get(), X_b);
+}
+
+/// The same against a body's geometry.
+inline double primitiveDistance(const CollisionPrimitive& a, const Frame& X_a, const fcl::CollisionGeometry<double>* body,
+                                const Frame& X_b, double enough) {
+  if (a.bound) {
+    const double d = fclDistance(a.bound.get(), X_a, body, X_b);
+    if (d >= enough) return d;
+  }
+  return fclDistance(a.fcl.get(), X_a, body, X_b);
 }
 
 }  // namespace regrip::robot::detail
