@@ -80,11 +80,19 @@ void generate(const GenerateOptions& o) {
       grasps::loadPuzzleRobot(pz, o.robot, packagePathOption(), grasps::PuzzleGrasps::kSkip);
   const scene::SceneObject& object = sceneObject(pz, o.object);
   grasps::AntipodalResult r;
+  grasps::AntipodalParams params = o.params;
+  // Progress on stderr, so a long run says how far it is (stdout stays the report).
+  params.progress = [&](const grasps::AntipodalResult& so_far) {
+    std::fprintf(stderr, "  %d surface points, %zu grasps (%.0f s)\n", so_far.samples, so_far.set.grasps.size(),
+                 so_far.seconds);
+  };
   try {
-    r = grasps::sampleAntipodalGrasps(*robot.model, *object.shape.mesh, object.name, o.params);
+    r = grasps::sampleAntipodalGrasps(*robot.model, *object.shape.mesh, object.name, params);
   } catch (const InputError& e) {
     if (!e.file().empty()) throw;
-    std::string option = e.field() == "friction_half_angle_deg" ? "friction-deg" : e.field();
+    std::string option = e.field() == "friction_half_angle_deg" ? "friction-deg"
+                         : e.field() == "time_budget_s"         ? "time-budget"
+                                                                : e.field();
     std::replace(option.begin(), option.end(), '_', '-');
     throw InputError("", "--" + option, e.message());
   }
@@ -93,7 +101,16 @@ void generate(const GenerateOptions& o) {
       "or narrow, %d without a clear approach, %d duplicate candidates\n",
       object.shape_type.c_str(), object.name.c_str(), object.shape.mesh->triangleCount(), r.samples, r.not_antipodal,
       o.params.friction_half_angle_deg, r.no_exit, r.width_refused, r.no_approach, r.duplicates);
-  if (r.set.grasps.empty()) throw InputError("", "--object", "no grasp found on '" + object.name + "'");
+  if (r.status == grasps::AntipodalResult::Status::kTimeBudget)
+    std::fprintf(stderr, "note: stopped at the time budget (%.0f s, --time-budget) with %zu grasps\n",
+                 o.params.time_budget_s, r.set.grasps.size());
+  if (r.set.grasps.empty()) {
+    // Why, naming what to change: an option, or the groups file's tool frame.
+    const grasps::NoGraspReason why = grasps::whyNoGrasp(r, o.params);
+    const bool tool = why.field.rfind("arms", 0) == 0;
+    throw InputError(tool ? robot.model->groupsFile().string() : "", why.field,
+                     "no grasp found on '" + object.name + "': " + why.what);
+  }
   grasps::GraspSet& set = r.set;
   set.file = o.out;
   grasps::validateGraspSet(set, *robot.model);
@@ -128,6 +145,8 @@ void addGraspsGenerateCommand(CLI::App& grasps) {
   ga->add_option("--samples", a.params.max_samples, "surface points to try at most (0: 100 x count)")
       ->capture_default_str();
   ga->add_option("--friction-deg", a.params.friction_half_angle_deg, "friction cone half-angle [deg]")
+      ->capture_default_str();
+  ga->add_option("--time-budget", a.params.time_budget_s, "stop after this many seconds with what was found (0: none)")
       ->capture_default_str();
   ga->add_option("--approaches", a.params.approaches, "approach directions about each grasp axis")
       ->capture_default_str();

@@ -1,5 +1,7 @@
 #include "regrip/grasps/antipodal.hpp"
 
+#include <chrono>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -94,6 +96,7 @@ void AntipodalParams::validate() const {
   require(approach_step > 0 && std::isfinite(approach_step), "approach_step", "must be a length > 0 [m]");
   require(min_separation >= 0 && min_separation_deg >= 0, "min_separation", "must be >= 0");
   require(!id_prefix.empty(), "id_prefix", "must not be empty");
+  require(time_budget_s >= 0 && !std::isnan(time_budget_s), "time_budget_s", "must be >= 0 [s] (0: none)");
 }
 
 AntipodalResult sampleAntipodalGrasps(const robot::RobotModel& model, const geometry::Mesh& mesh,
@@ -128,8 +131,18 @@ AntipodalResult sampleAntipodalGrasps(const robot::RobotModel& model, const geom
   const double cos_cone = std::cos(P.friction_half_angle_deg * kDeg);
   const int max_samples = P.max_samples > 0 ? P.max_samples : 100 * P.count;
   Rng rng(P.seed);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
 
   while (int(res.set.grasps.size()) < P.count && res.samples < max_samples) {
+    if (P.progress && res.samples > 0 && res.samples % std::max(1, P.progress_every) == 0) {
+      res.seconds = elapsed();
+      P.progress(res);
+    }
+    if (P.time_budget_s > 0 && elapsed() > P.time_budget_s) {
+      res.status = AntipodalResult::Status::kTimeBudget;
+      break;
+    }
     ++res.samples;
     const auto [p1, tri] = sampler.sample(rng);
     const Eigen::Vector3d d = -geometry::triangleNormal(mesh, tri);  // the closing axis, into the solid
@@ -163,7 +176,7 @@ AntipodalResult sampleAntipodalGrasps(const robot::RobotModel& model, const geom
     else
       u0 = *across(std::abs(d.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY(), d);
 
-    bool kept_any = false, tried = false;
+    bool kept_any = false, tried = false, touched = false;
     for (int k = 0; k < P.approaches; ++k) {
       const Eigen::Vector3d x = Eigen::AngleAxisd(2 * kPi * k / P.approaches, d) * u0;
       Eigen::Matrix3d R;
@@ -190,6 +203,7 @@ AntipodalResult sampleAntipodalGrasps(const robot::RobotModel& model, const geom
       for (int a : fits) g.pre_grasp_opening = std::min(g.pre_grasp_opening, model.arm(a).max_opening);
       for (int a : fits) {
         if (!touchAt(model, a, shape, &mesh, X_OT, width, touch).ok()) continue;
+        touched = true;
         // Open at the pre-grasp opening, the gripper comes in along its x axis: clear
         // of the object from the pre-grasp pose down to the grasp itself.
         const auto open = gripperInTool(model, a, g.pre_grasp_opening);
@@ -212,11 +226,44 @@ AntipodalResult sampleAntipodalGrasps(const robot::RobotModel& model, const geom
       kept_any = true;
       if (int(res.set.grasps.size()) == P.count) break;
     }
-    if (tried && !kept_any) ++res.no_approach;
+    if (tried && !kept_any) {
+      ++res.no_approach;
+      if (!touched) ++res.touch_refused;
+    }
   }
-  res.status =
-      int(res.set.grasps.size()) >= P.count ? AntipodalResult::Status::kComplete : AntipodalResult::Status::kFewer;
+  res.seconds = elapsed();
+  if (res.status != AntipodalResult::Status::kTimeBudget)
+    res.status =
+        int(res.set.grasps.size()) >= P.count ? AntipodalResult::Status::kComplete : AntipodalResult::Status::kFewer;
   return res;
+}
+
+NoGraspReason whyNoGrasp(const AntipodalResult& r, const AntipodalParams& P) {
+  if (!r.set.grasps.empty()) return {};
+  const std::string n = std::to_string(r.samples) + " surface points";
+  if (r.status == AntipodalResult::Status::kTimeBudget && r.samples < 10)
+    return {"--time-budget", "stopped after " + n + " at the time budget: give it more time"};
+  const int most = std::max({r.no_exit, r.not_antipodal, r.width_refused, r.no_approach});
+  if (most == 0) return {"--samples", "no surface point tried: give more samples"};
+  if (most == r.no_approach && r.touch_refused * 2 >= r.no_approach)
+    return {"arms[0].tip_link",
+            "of " + n + ", " + std::to_string(r.touch_refused) +
+                " had antipodal contacts the gripper fits, but at no approach did its fingertips meet the object "
+                "(the touch check): is the tool frame between the fingertips? Put the arm's tip_link (groups file) "
+                "or its tool offset at the point the fingers close on"};
+  if (most == r.no_approach)
+    return {"--approaches", "of " + n + ", " + std::to_string(r.no_approach) +
+                                " had no approach clear of the object for the open gripper: try more approaches"};
+  if (most == r.not_antipodal)
+    return {"--friction-deg", "of " + n + ", " + std::to_string(r.not_antipodal) +
+                                  " had no opposite face within the friction cone of " +
+                                  std::to_string(int(P.friction_half_angle_deg)) + " deg: widen it"};
+  if (most == r.width_refused)
+    return {"--object", "of " + n + ", " + std::to_string(r.width_refused) +
+                            " were narrower than min_opening or wider than the grippers open: the object does not fit "
+                            "these grippers"};
+  return {"--object", "of " + n + ", " + std::to_string(r.no_exit) +
+                          " had an inward ray that never left the mesh: the mesh is not closed and outward-wound"};
 }
 
 }  // namespace regrip::grasps

@@ -365,8 +365,11 @@ pid_t startBuild(const std::string& store) {
   return pid;
 }
 
+// Polls the store until it holds `at_least` vertices: up to 3 minutes, since certified
+// growth of the first problem takes 10-30 s and longer beside another test on a 2-core
+// machine (a readiness wait, not a timing check: it returns as soon as they are there).
 int vertexCountWhenReady(const std::string& store, int at_least) {
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 1800; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     try {
       if (!fs::exists(store)) continue;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "fixture.hpp"
 #include "regrip/core/error.hpp"
@@ -141,6 +142,55 @@ TEST(Antipodal, TheFrictionConeDecidesWhichFacePairsHold) {
     EXPECT_NEAR(std::abs(g.grasp_pose.q.toRotationMatrix().col(1).x()), 1.0, 1e-9) << g.id;
     EXPECT_NEAR(g.opening, 0.04, 1e-9) << g.id;
   }
+}
+
+TEST(Antipodal, ATipAtTheFlangeFindsNothingAndSaysTheToolFrameIsWhy) {
+  // The arms' tip moved from the tool frame back to the wrist flange (0.18 m behind
+  // it), as a robot whose SRDF chain ends at the flange: the fingertips never reach
+  // the cube where the "tool frame" is put, so every sample fails the touch check.
+  std::ifstream in(test::repoData() / "robots" / "pr2_arms" / "groups.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string groups = text.str();
+  for (const std::string side : {"l", "r"}) {
+    const std::string tool = "tip_link: " + side + "_gripper_tool_frame";
+    ASSERT_NE(groups.find(tool), std::string::npos);
+    groups.replace(groups.find(tool), tool.size(), "tip_link: " + side + "_wrist_roll_link");
+  }
+  const fs::path file = fs::temp_directory_path() / ("regrip_flange_groups_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(file) << groups;
+  const auto flange = robot::RobotModel::load(test::repoData() / "robots" / "pr2_arms" / "pr2_arms.urdf", file);
+  AntipodalParams p;
+  p.count = 4;
+  p.max_samples = 60;
+  int calls = 0;
+  p.progress_every = 20;
+  p.progress = [&](const AntipodalResult& so_far) {
+    ++calls;
+    EXPECT_EQ(so_far.samples % 20, 0);
+  };
+  const AntipodalResult r = sampleAntipodalGrasps(*flange, geometry::boxMesh(Eigen::Vector3d::Constant(0.03)), "box", p);
+  EXPECT_TRUE(r.set.grasps.empty());
+  EXPECT_EQ(r.status, AntipodalResult::Status::kFewer);
+  EXPECT_EQ(calls, 2);  // at 20 and 40 samples
+  EXPECT_GT(r.touch_refused, 0);
+  const NoGraspReason why = whyNoGrasp(r, p);
+  EXPECT_EQ(why.field, "arms[0].tip_link");
+  EXPECT_NE(why.what.find("tool frame"), std::string::npos) << why.what;
+  // With the tool frame, the same samples find grasps: nothing to explain.
+  EXPECT_EQ(whyNoGrasp(sampleAntipodalGrasps(model(), geometry::boxMesh(Eigen::Vector3d::Constant(0.03)), "box", p), p)
+                .field,
+            "");
+  fs::remove(file);
+}
+
+TEST(Antipodal, ATimeBudgetStopsTheSampling) {
+  AntipodalParams p;
+  p.count = 1000;  // more than the cube has
+  p.time_budget_s = 1e-9;
+  const AntipodalResult r = sampleAntipodalGrasps(model(), geometry::boxMesh(Eigen::Vector3d::Constant(0.03)), "box", p);
+  EXPECT_EQ(r.status, AntipodalResult::Status::kTimeBudget);
+  EXPECT_LT(r.samples, 2);
 }
 
 TEST(Antipodal, BadParametersAndOpenMeshesAreInputErrors) {

@@ -17,6 +17,7 @@
 // y axis is the closing direction d, x the approach, the tool origin halfway
 // between p1 and p2. Seeded: the same seed gives the same set.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@
 #include "regrip/robot/model.hpp"
 
 namespace regrip::grasps {
+
+struct AntipodalResult;
 
 struct AntipodalParams {
   int count = 48;          ///< grasps to find (each for every arm it fits)
@@ -50,14 +53,21 @@ struct AntipodalParams {
   double min_separation_deg = 25;
   std::vector<std::string> arms;  ///< arms to generate for; empty: every arm with a gripper
   std::string id_prefix = "antipodal";
+  /// Wall-clock guard [s]: sampling stops here with what it has (status kTimeBudget;
+  /// the set then depends on the machine's speed). 0: none.
+  double time_budget_s = 120;
+  /// Called every `progress_every` surface points with the result so far (may be empty).
+  std::function<void(const AntipodalResult&)> progress;
+  int progress_every = 200;
   /// @throws InputError naming the field (its name here) for an invalid value.
   void validate() const;
 };
 
 struct [[nodiscard]] AntipodalResult {
   enum class Status {
-    kComplete,  ///< `count` grasps found
-    kFewer,     ///< the samples ran out first: fewer grasps (maybe none)
+    kComplete,    ///< `count` grasps found
+    kFewer,       ///< the samples ran out first: fewer grasps (maybe none)
+    kTimeBudget,  ///< AntipodalParams::time_budget_s ran out first: fewer grasps (maybe none)
   };
   Status status = Status::kComplete;
   GraspSet set;  ///< object and touch tolerance as asked, `file` empty
@@ -67,8 +77,20 @@ struct [[nodiscard]] AntipodalResult {
   int not_antipodal = 0;  ///< n2 outside the friction cone
   int width_refused = 0;  ///< narrower than min_opening or wider than every gripper opens
   int no_approach = 0;    ///< no approach direction (not a duplicate) passed the touch check and a clear approach
+  int touch_refused = 0;  ///< of no_approach: not one approach passed the touch check (the fingertips do not meet the object)
+  double seconds = 0;     ///< wall time spent
   int duplicates = 0;     ///< candidate grasps (sample x approach) dropped as too close to one kept
 };
+
+/// Why no grasp was found, from the counts: the reason most samples ended at, and what
+/// to change -- the option, or for fingertips that never meet the object the groups
+/// file's tool frame (arms[i].tip_link): the fingers must straddle it. Empty when
+/// grasps were found.
+struct NoGraspReason {
+  std::string field;  ///< "--friction-deg", "--object", "arms[0].tip_link", "--time-budget", ...
+  std::string what;
+};
+NoGraspReason whyNoGrasp(const AntipodalResult& r, const AntipodalParams& params);
 
 /// Grasps of `object_mesh` (closed, outward-wound, in the object's frame) for the
 /// model's grippers; the set is named `object` and checked with `touch`.
