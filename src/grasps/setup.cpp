@@ -92,7 +92,7 @@ namespace {
 RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vector<fs::path>& package_path) {
   top.onlyKeys(
       {"format", "robot", "urdf", "groups", "srdf", "joint_limits", "joint_limits_file", "package_path", "mesh_collision",
-       "grasps", "base_pose"});
+       "grasps", "home_state", "base_pose"});
   const std::string f = top["format"].string();
   if (f != kRobotFormat)
     top["format"].fail("unsupported format '" + f + "' (this regrip reads '" + kRobotFormat + "')");
@@ -111,6 +111,8 @@ RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vect
               : top.has("urdf") ? rf.urdf.parent_path() / "groups.yaml"
                                 : robot_dir / "groups.yaml";
   if (top.has("srdf")) rf.options.srdf = resolveRobotFileField(top["srdf"], dir, roots);
+  // The SRDF group_state that is the arms' home (docs/robot.md, "SRDF").
+  if (top.has("home_state")) rf.options.home_state = top["home_state"].string();
   // The grasp set this robot's gripper uses on the puzzle's object (docs/robot.md,
   // "robot.yaml"); default: the puzzle's grasps.yaml.
   if (top.has("grasps")) rf.grasps = resolveRobotFileField(top["grasps"], dir, roots);

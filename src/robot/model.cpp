@@ -749,18 +749,50 @@ class ModelBuilder {
       return;
     }
     arm.home = arm.chain.middle();
-    if (!srdf_ || srdf_group.empty()) return;
+    if (!srdf_) return;
+    // The named state (LoadOptions::home_state): of the arm's own group, else of any
+    // group whose state gives every chain joint a value (a state of "arms" holds both).
+    const std::string& wanted = options_.home_state;
+    auto value = [](const SrdfGroupState& gs, const std::string& joint) {
+      return std::find_if(gs.joints.begin(), gs.joints.end(), [&](const auto& p) { return p.first == joint; });
+    };
+    auto covers = [&](const SrdfGroupState& gs) {
+      for (int i = 0; i < arm.chain.dof(); ++i)
+        if (value(gs, arm.chain.joint(i).name) == gs.joints.end()) return false;
+      return true;
+    };
+    const SrdfGroupState* state = nullptr;
+    std::vector<std::string> names;  // the states that give some chain joint a value
     for (const auto& gs : srdf_->group_states) {
-      if (gs.group != srdf_group || gs.name != "home") continue;
-      const std::string field = "group_state 'home' of group '" + srdf_group + "'";
-      for (int i = 0; i < arm.chain.dof(); ++i) {
-        const std::string& jn = arm.chain.joint(i).name;
-        const auto it = std::find_if(gs.joints.begin(), gs.joints.end(), [&](const auto& p) { return p.first == jn; });
-        if (it == gs.joints.end()) failSrdf(field, "no value for chain joint '" + jn + "'");
-        arm.home[i] = it->second;
+      bool touches = gs.group == srdf_group && !srdf_group.empty();
+      for (int i = 0; i < arm.chain.dof() && !touches; ++i) touches = value(gs, arm.chain.joint(i).name) != gs.joints.end();
+      if (!touches) continue;
+      if (std::find(names.begin(), names.end(), gs.name) == names.end()) names.push_back(gs.name);
+      if (gs.name != wanted || state) continue;
+      if (gs.group == srdf_group && !srdf_group.empty()) {
+        state = &gs;  // the arm's own group: every chain joint must be there
+        for (int i = 0; i < arm.chain.dof(); ++i)
+          if (value(gs, arm.chain.joint(i).name) == gs.joints.end())
+            failSrdf("group_state '" + wanted + "' of group '" + gs.group + "'",
+                     "no value for chain joint '" + arm.chain.joint(i).name + "'");
+      } else if (covers(gs)) {
+        state = &gs;
       }
-      if (!arm.chain.withinLimits(arm.home)) failSrdf(field, outsideLimits(arm));
     }
+    if (!state) {
+      // A state the user named must exist; the default "home" may be absent when the
+      // SRDF names no state for this arm at all (mid-range then).
+      if (names.empty() && wanted == "home") return;
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      failSrdf("group_state",
+               "no state '" + wanted + "' with a value for every joint of arm '" + arm.name + "'" +
+                   (names.empty() ? std::string(" (it names none for this arm)") : "; it has: " + list) +
+                   " (choose one with home_state: in the robot file, or give home in the groups file)");
+    }
+    for (int i = 0; i < arm.chain.dof(); ++i) arm.home[i] = value(*state, arm.chain.joint(i).name)->second;
+    if (!arm.chain.withinLimits(arm.home))
+      failSrdf("group_state '" + wanted + "' of group '" + state->group + "'", outsideLimits(arm));
   }
 
   void collectSubtree(int link, std::vector<int>& out) const {

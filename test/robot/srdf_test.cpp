@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "regrip/core/error.hpp"
 #include "regrip/robot/allowed_collisions.hpp"
@@ -97,6 +98,49 @@ TEST(Srdf, ArmsAreChainGroupsWithEndEffectorsAndTheListIsTheSrdfs) {
   bool kept = false;
   for (const auto& a : m->allowedCollisions()) kept |= a.reason == "hands work together";
   EXPECT_TRUE(kept);
+}
+
+TEST_F(SrdfFiles, TheHomeIsTheNamedGroupStateAndAnUnknownNameListsThoseThatExist) {
+  // The SRDF's states are "ready" (left_arm's) and "up" (of a group "arms" holding both
+  // arms' joints), as MoveIt configs name them; none is "home".
+  std::ifstream in(torsoDir() / "torso_arms.srdf");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string srdf = text.str();
+  const std::string home = "<group_state name=\"home\" group=\"left_arm\">";
+  ASSERT_NE(srdf.find(home), std::string::npos);
+  srdf.replace(srdf.find(home), home.size(), "<group_state name=\"ready\" group=\"left_arm\">");
+  const std::string eef = "  <end_effector";
+  srdf.insert(srdf.find(eef),
+              "  <group_state name=\"up\" group=\"arms\">\n"
+              "    <joint name=\"l_shoulder_joint\" value=\"0.3\"/><joint name=\"l_elbow_joint\" value=\"0.1\"/>\n"
+              "    <joint name=\"r_shoulder_joint\" value=\"-0.3\"/><joint name=\"r_elbow_joint\" value=\"-0.1\"/>\n"
+              "  </group_state>\n");
+  LoadOptions opts;
+  opts.srdf = write("named.srdf", srdf);
+  const fs::path groups = torsoDir() / "held_only.yaml";
+  // "home" is asked for by default: refused, naming what there is.
+  try {
+    (void)RobotModel::load(torsoDir() / "torso_arms.urdf", groups, opts);
+    ADD_FAILURE() << "loaded with no state 'home'";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "group_state");
+    EXPECT_NE(e.message().find("it has: ready, up"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("home_state"), std::string::npos) << e.message();
+  }
+  // "up" gives both arms (a state of the group holding them).
+  opts.home_state = "up";
+  auto m = RobotModel::load(torsoDir() / "torso_arms.urdf", groups, opts);
+  EXPECT_DOUBLE_EQ(m->arm(0).home[0], 0.3);
+  EXPECT_DOUBLE_EQ(m->arm(1).home[1], -0.1);
+  // "ready" has no value for right_arm's joints: refused for that arm.
+  opts.home_state = "ready";
+  try {
+    (void)RobotModel::load(torsoDir() / "torso_arms.urdf", groups, opts);
+    ADD_FAILURE() << "loaded right_arm with no 'ready' state";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("arm 'right_arm'"), std::string::npos) << e.message();
+  }
 }
 
 TEST_F(SrdfFiles, TheGroupsFileRefinesAnSrdfArm) {

@@ -154,6 +154,10 @@ struct LoadOptions {
   /// disable_collisions the allowed-collision list (no derivation then); the groups
   /// file adds grippers, homes, held joints and pairs (docs/robot.md, "SRDF").
   std::filesystem::path srdf;
+  /// The SRDF group_state that is each arm's home (robot.yaml `home_state`): MoveIt
+  /// configs name it "home", "ready", ... A state of the arm's group, or of a group
+  /// holding it ("arms"), with a value for every chain joint (docs/robot.md, "SRDF").
+  std::string home_state = "home";
   /// Joint bounds: the URDF <limit> narrowed to its <safety_controller>
   /// soft_lower_limit / soft_upper_limit where given (as MoveIt and TRAC-IK), or
   /// the <limit> alone when false (docs/robot.md, "Joint limits").
