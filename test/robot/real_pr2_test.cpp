@@ -114,10 +114,7 @@ TEST(RealPr2, TestingTheHullFirstKeepsTheTrianglesAnswers) {
 
 TEST(RealPr2, AHomeOutsideTheSoftLimitsNamesTheJointTheValueAndTheLimits) {
   // pr2_arms' home lifts the shoulder to -0.4 rad, below the real PR2's soft limit.
-  std::ifstream in(realPr2Groups());
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string groups = text.str();
+  std::string groups = test::readText(realPr2Groups());
   const std::string home = "home: [1.5, -0.35,";
   ASSERT_NE(groups.find(home), std::string::npos);
   groups.replace(groups.find(home), home.size(), "home: [1.5, -0.4,");

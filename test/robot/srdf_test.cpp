@@ -103,10 +103,7 @@ TEST(Srdf, ArmsAreChainGroupsWithEndEffectorsAndTheListIsTheSrdfs) {
 TEST_F(SrdfFiles, TheHomeIsTheNamedGroupStateAndAnUnknownNameListsThoseThatExist) {
   // The SRDF's states are "ready" (left_arm's) and "up" (of a group "arms" holding both
   // arms' joints), as MoveIt configs name them; none is "home".
-  std::ifstream in(torsoDir() / "torso_arms.srdf");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string srdf = text.str();
+  std::string srdf = test::readText(torsoDir() / "torso_arms.srdf");
   const std::string home = "<group_state name=\"home\" group=\"left_arm\">";
   ASSERT_NE(srdf.find(home), std::string::npos);
   srdf.replace(srdf.find(home), home.size(), "<group_state name=\"ready\" group=\"left_arm\">");

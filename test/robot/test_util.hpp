@@ -1,6 +1,8 @@
 #pragma once
-// Paths of the robot layer's test fixtures.
+// Paths of the robot layer's test fixtures, and reading one.
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace regrip::robot::test {
@@ -12,5 +14,13 @@ inline std::filesystem::path pr2Groups() { return repoData() / "robots" / "pr2_a
 inline std::filesystem::path testArmPackage() { return testData() / "robot" / "ros_pkg" / "test_arm_description"; }
 inline std::filesystem::path testArmUrdf() { return testArmPackage() / "urdf" / "test_arm.urdf"; }
 inline std::filesystem::path testArmGroups() { return testArmPackage() / "config" / "groups.yaml"; }
+
+/// A fixture file's text, for tests that write an edited copy.
+inline std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 }  // namespace regrip::robot::test
