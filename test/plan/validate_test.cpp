@@ -393,17 +393,23 @@ TEST(ValidatePlan, AGripperStoppedShortOfTheGraspsOpeningDoesNotHold) {
   EXPECT_EQ(r.bodies, (std::vector<std::string>{"left", "side"}));
 }
 
+// The hand-off plan whose left gripper closes to `opening` on the 3 cm box, checked
+// against a grasp set that says "side" closes to that opening too.
+ValidationReport closedTo(double opening) {
+  const Plan p = buildHandoffPlan({.left_close = opening});
+  ValidationInputs in = Setup::get().in;
+  in.grasp_openings["side"] = opening;
+  return validatePlan(p, in);
+}
+
 TEST(ValidatePlan, FingersThatNeverReachTheObjectDoNotHold) {
   // A grasp set that says "side" closes to 4 cm on the 3 cm box, and a plan that
   // does so: the gripper is where the grasp says, but each finger stays 5 mm off
   // its face, more than the set's 0.5 mm touch gap.
-  const Plan p = buildHandoffPlan({.left_close = 0.04});
-  ValidationInputs in = Setup::get().in;
-  in.grasp_openings["side"] = 0.04;
-  const ValidationReport r = validatePlan(p, in);
+  const ValidationReport r = closedTo(0.04);
   ASSERT_FALSE(r.valid);
   EXPECT_EQ(r.kind, ViolationKind::kTouch) << r.str();
-  EXPECT_EQ(r.point, firstHold(p));
+  EXPECT_EQ(r.point, firstHold(buildHandoffPlan({.left_close = 0.04})));
   EXPECT_NE(r.what.find("mm from the object"), std::string::npos) << r.str();
   EXPECT_EQ(r.bodies.back(), "box");
 }
@@ -411,23 +417,17 @@ TEST(ValidatePlan, FingersThatNeverReachTheObjectDoNotHold) {
 TEST(ValidatePlan, FingersClosedThroughTheObjectDoNotHold) {
   // Closed to 2.2 cm on the 3 cm box (and a set that says so), each finger sinks
   // 4 mm into its face, more than the set's 1.5 mm.
-  const Plan p = buildHandoffPlan({.left_close = 0.022});
-  ValidationInputs in = Setup::get().in;
-  in.grasp_openings["side"] = 0.022;
-  const ValidationReport r = validatePlan(p, in);
+  const ValidationReport r = closedTo(0.022);
   ASSERT_FALSE(r.valid);
   EXPECT_EQ(r.kind, ViolationKind::kTouch) << r.str();
-  EXPECT_EQ(r.point, firstHold(p));
+  EXPECT_EQ(r.point, firstHold(buildHandoffPlan({.left_close = 0.022})));
   EXPECT_NE(r.what.find("sinks"), std::string::npos) << r.str();
 }
 
 TEST(ValidatePlan, HowDeepAFingerSankIsTheTranslationThatFreesIt) {
   // Closed to 2.6 cm on the 3 cm box, each finger is 2 mm into its face: it must
   // open by 2 mm to be clear, and that is the depth reported (to the bisection's 1 um).
-  const Plan p = buildHandoffPlan({.left_close = 0.026});
-  ValidationInputs in = Setup::get().in;
-  in.grasp_openings["side"] = 0.026;
-  const ValidationReport r = validatePlan(p, in);
+  const ValidationReport r = closedTo(0.026);
   ASSERT_FALSE(r.valid);
   EXPECT_EQ(r.kind, ViolationKind::kTouch) << r.str();
   const auto at = r.what.find("sinks ");
@@ -437,10 +437,7 @@ TEST(ValidatePlan, HowDeepAFingerSankIsTheTranslationThatFreesIt) {
 
 TEST(ValidatePlan, AFingerSunkWithinTheToleranceHolds) {
   // Closed to 2.8 cm: 1 mm into each face, within the set's 1.5 mm.
-  const Plan p = buildHandoffPlan({.left_close = 0.028});
-  ValidationInputs in = Setup::get().in;
-  in.grasp_openings["side"] = 0.028;
-  const ValidationReport r = validatePlan(p, in);
+  const ValidationReport r = closedTo(0.028);
   EXPECT_TRUE(r.valid) << r.str();
 }
 
