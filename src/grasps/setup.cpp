@@ -112,10 +112,16 @@ RobotFiles robotFilesOf(const Reader& top, const fs::path& file, const std::vect
                                 : robot_dir / "groups.yaml";
   if (top.has("srdf")) rf.options.srdf = resolveRobotFileField(top["srdf"], dir, roots);
   // The SRDF group_state that is the arms' home (docs/robot.md, "SRDF").
-  if (top.has("home_state")) rf.options.home_state = top["home_state"].string();
+  if (top.has("home_state")) {
+    if (!top.has("srdf")) top["home_state"].fail("names an SRDF group_state, but the robot file names no srdf");
+    rf.options.home_state = top["home_state"].string();
+  }
   // The grasp set this robot's gripper uses on the puzzle's object (docs/robot.md,
   // "robot.yaml"); default: the puzzle's grasps.yaml.
-  if (top.has("grasps")) rf.grasps = resolveRobotFileField(top["grasps"], dir, roots);
+  if (top.has("grasps")) {
+    rf.grasps = resolveRobotFileField(top["grasps"], dir, roots);
+    if (!fs::is_regular_file(rf.grasps)) top["grasps"].fail("no grasp set at " + rf.grasps.string());
+  }
   // MoveIt's joint_limits.yaml (docs/robot.md, "Joint limits"): named, or found beside
   // the groups file as MoveIt's config packages keep it.
   if (top.has("joint_limits_file"))

@@ -109,6 +109,18 @@ TEST(AnotherRobot, ThePuzzlesOwnRobotFileMustNameTheScenesRobot) {
   }
   // Given as --robot, the same file loads.
   EXPECT_EQ(loadPuzzleRobot(puzzle, dir / "robot.yaml").model->name(), "pr2");
+  // A grasp set that is not there, or a home_state without an SRDF: the field is named.
+  for (const auto& [edit, field] : std::vector<std::pair<std::string, std::string>>{
+           {std::regex_replace(text, std::regex("grasps: grasps_pr2.yaml"), "grasps: missing.yaml"), "grasps"},
+           {text + "home_state: ready\n", "home_state"}}) {
+    std::ofstream(dir / "edited.yaml") << edit;
+    try {
+      (void)loadPuzzleRobot(puzzle, dir / "edited.yaml");
+      ADD_FAILURE() << "loaded with a bad " << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
+  }
   fs::remove_all(dir);
 }
 
